@@ -1,0 +1,5 @@
+"""Allow ``python -m ricecal``."""
+
+from ricecal.cli import main
+
+raise SystemExit(main())

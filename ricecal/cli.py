@@ -1,0 +1,46 @@
+"""The ``ricecal`` command line: discovers the subcommands in :mod:`ricecal.commands`."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+from collections.abc import Sequence
+
+from ricecal import __version__, commands
+from ricecal.errors import EXIT_USER_ERROR, RicecalError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The top-level parser with one subparser per module in :mod:`ricecal.commands`."""
+    parser = argparse.ArgumentParser(
+        prog="ricecal",
+        description="Calibrate DEM models of germinated rice seeds with LIGGGHTS.",
+    )
+    parser.add_argument("--version", action="version", version=f"ricecal {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        module = importlib.import_module(f"{commands.__name__}.{info.name}")
+        command = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
+        module.configure(command)
+        command.set_defaults(handler=module.run)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run one subcommand; user errors print one line on stderr and return exit code 2."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.handler(args) or 0)
+    except RicecalError as error:
+        print(f"ricecal: error: {error}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print("ricecal: interrupted; finished runs are kept", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

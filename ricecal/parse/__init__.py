@@ -1,0 +1,16 @@
+"""Readers for what LIGGGHTS writes: custom dumps, thermo logs, fix print / ave/time tables."""
+
+from ricecal.parse.dump import DumpFrame, iter_frames, read_frames, read_last_frame
+from ricecal.parse.log import ThermoRun, read_thermo
+from ricecal.parse.table import read_mesh_force, read_table
+
+__all__ = [
+    "DumpFrame",
+    "ThermoRun",
+    "iter_frames",
+    "read_frames",
+    "read_last_frame",
+    "read_mesh_force",
+    "read_table",
+    "read_thermo",
+]

@@ -1,0 +1,55 @@
+"""Thermo output of a LIGGGHTS log: one table per ``run`` command."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from ricecal.errors import RicecalError
+
+
+@dataclass(frozen=True)
+class ThermoRun:
+    """The thermo table of one ``run`` and its loop time (None if the run did not finish)."""
+
+    table: pd.DataFrame
+    loop_time_s: float | None
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
+
+
+def read_thermo(path: str | Path) -> list[ThermoRun]:
+    """Every thermo table in a log; a header is a line starting with ``Step``."""
+    path = Path(path)
+    try:
+        lines = path.read_text(errors="replace").splitlines()
+    except OSError as error:
+        raise RicecalError(f"{path}: cannot read log ({error.strerror})") from None
+    runs: list[ThermoRun] = []
+    columns: list[str] | None = None
+    rows: list[list[float]] = []
+    for line in lines:
+        words = line.split()
+        if words[:1] == ["Step"]:
+            if columns is not None:
+                runs.append(ThermoRun(pd.DataFrame(rows, columns=columns), None))
+            columns, rows = words, []
+        elif columns is not None and len(words) == len(columns) and all(map(_is_number, words)):
+            rows.append([float(w) for w in words])
+        elif columns is not None and line.startswith("Loop time of"):
+            runs.append(ThermoRun(pd.DataFrame(rows, columns=columns), float(words[3])))
+            columns, rows = None, []
+    if columns is not None:
+        runs.append(ThermoRun(pd.DataFrame(rows, columns=columns), None))
+    for run in runs:
+        if "Step" in run.table:
+            run.table["Step"] = run.table["Step"].astype("int64")
+    return runs
