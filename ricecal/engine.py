@@ -1,0 +1,66 @@
+"""Which engine binary runs a deck, and the identity that goes into every run's hash."""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+from ricecal.errors import RicecalError
+
+INSTALL_HINT = "run 'make install' (installs liggghts libliggghts-dev libopenmpi-dev)"
+
+
+@dataclass(frozen=True)
+class Engine:
+    """An engine binary: ``kind`` is ``liggghts`` or ``bond`` (the ricecal bond driver)."""
+
+    kind: str
+    path: Path
+    identity: str
+
+    def command(self, deck: str = "in.liggghts", log: str = "log.liggghts") -> list[str]:
+        """The command line that runs ``deck`` inside a run folder."""
+        return [str(self.path), "-in", deck, "-log", log, "-echo", "none"]
+
+
+def _file_digest(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=8)
+def _liggghts_identity(path: str) -> str:
+    try:
+        out = subprocess.run([path, "-h"], capture_output=True, text=True, timeout=30).stdout
+    except (OSError, subprocess.TimeoutExpired) as error:
+        raise RicecalError(f"{path}: LIGGGHTS does not start ({error})") from None
+    first = next((line for line in out.splitlines() if line.startswith("LIGGGHTS")), "")
+    if not first:
+        raise RicecalError(f"{path}: not a LIGGGHTS binary (no version line in '-h' output)")
+    return first.strip()
+
+
+def resolve_engine(kind: str) -> Engine:
+    """Find the engine binary; ``RICECAL_LIGGGHTS`` / ``RICECAL_BOND_DRIVER`` override the path."""
+    if kind == "liggghts":
+        found = os.environ.get("RICECAL_LIGGGHTS") or shutil.which("liggghts")
+        if not found:
+            raise RicecalError(f"liggghts: engine not found on PATH; {INSTALL_HINT}")
+        return Engine("liggghts", Path(found), _liggghts_identity(found))
+    if kind == "bond":
+        from ricecal.bond import driver_path
+
+        path = Path(os.environ.get("RICECAL_BOND_DRIVER") or driver_path())
+        if not path.is_file():
+            raise RicecalError(f"{path}: bond driver not built; run 'make install'")
+        libliggghts = _liggghts_identity(shutil.which("liggghts") or "liggghts")
+        return Engine("bond", path, f"ricecal-bond {_file_digest(path)} on {libliggghts}")
+    raise RicecalError(f"engine: unknown engine kind {kind!r} (expected liggghts or bond)")

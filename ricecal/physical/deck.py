@@ -1,0 +1,83 @@
+"""A plain user deck as a physical test: parameters and responses declared in the spec."""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from ricecal.errors import RicecalError
+from ricecal.parse.log import read_thermo
+from ricecal.parse.table import read_table
+from ricecal.physical.base import Parameter, Value
+from ricecal.spec import ParameterSpec, ResponseSpec
+
+_REDUCERS = {
+    "last": lambda v: v[-1],
+    "max": np.max,
+    "min": np.min,
+    "mean": np.mean,
+    "absmax": lambda v: np.max(np.abs(v)),
+}
+
+
+def reduce_column(values: np.ndarray, how: str, where: str) -> float:
+    """One number from a column of values."""
+    if len(values) == 0:
+        raise RicecalError(f"{where}: no values to take the {how} of")
+    return float(_REDUCERS[how](np.asarray(values, dtype=float)))
+
+
+class DeckTest:
+    """Runs a template given by the spec; reads responses from its thermo log or tables."""
+
+    name = "deck"
+    engine = "liggghts"
+
+    def __init__(
+        self,
+        template: Path,
+        parameters: Mapping[str, ParameterSpec],
+        responses: Mapping[str, ResponseSpec],
+        files: tuple[Path, ...] = (),
+        engine: str = "liggghts",
+    ) -> None:
+        self.template = str(template)
+        self._files = files
+        self.engine = engine
+        self._responses = dict(responses)
+        self._parameters = {
+            name: Parameter(name, p.default, p.low, p.high,
+                            tuple(p.choices) if p.choices else None, p.integer)
+            for name, p in parameters.items()
+        }
+
+    def parameters(self) -> Mapping[str, Parameter]:
+        return self._parameters
+
+    def prepare(self, params: Mapping[str, Value], run_dir: Path) -> None:
+        """Copy the data files the spec lists (meshes, tables) into the run folder."""
+        for source in self._files:
+            try:
+                shutil.copyfile(source, run_dir / source.name)
+            except OSError as error:
+                raise RicecalError(f"files: {source}: cannot copy ({error.strerror})") from None
+
+    def responses(self, run_dir: Path) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for name, spec in self._responses.items():
+            if spec.source == "thermo":
+                runs = [r.table for r in read_thermo(run_dir / "log.liggghts") if len(r.table)]
+                where = f"{run_dir / 'log.liggghts'}: thermo column {spec.column}"
+                if not runs or spec.column not in runs[-1]:
+                    raise RicecalError(f"{where}: not found")
+                out[name] = reduce_column(runs[-1][spec.column].to_numpy(), spec.reduce, where)
+            else:
+                table = read_table(run_dir / str(spec.file))
+                where = f"{run_dir / str(spec.file)}: column {spec.column}"
+                if spec.column not in table:
+                    raise RicecalError(f"{where}: not found")
+                out[name] = reduce_column(table[spec.column].to_numpy(), spec.reduce, where)
+        return out

@@ -1,0 +1,127 @@
+"""From a spec to the table of runs: design points x measured conditions x replicates.
+
+Each row holds the natural value of every deck parameter, so a row is a complete run request.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from ricecal import doe
+from ricecal.doe.coding import NATURAL_SUFFIX
+from ricecal.errors import RicecalError
+from ricecal.physical.base import Parameter, PhysicalTest, Value
+from ricecal.render import check_value
+from ricecal.seeds import prime_seed
+from ricecal.spec import CampaignSpec, DesignSpec, FactorSpec
+
+SEED_PARAMETERS = ("random_seed", "random_seed_2", "random_seed_3")
+META_COLUMNS = ("run", "point", "replicate", "point_type")
+
+
+def design_points(design: DesignSpec, factors: Mapping[str, FactorSpec]) -> pd.DataFrame:
+    """Design points in natural units (one column per factor) plus ``point_type``."""
+    ranges = {name: (f.low, f.high) for name, f in factors.items()}
+    seed = design.seed if design.randomize else None
+    if design.type == "single":
+        return pd.DataFrame({"point_type": ["single"]})
+    if design.type == "points":
+        table = pd.DataFrame(design.points)
+        table.insert(0, "point_type", "given")
+        return table
+    if design.type == "full":
+        levels = [np.linspace(f.low, f.high, design.levels) for f in factors.values()]
+        table = pd.DataFrame(list(itertools.product(*levels)), columns=list(factors))
+        table = pd.concat([table, pd.DataFrame([{n: (f.low + f.high) / 2 for n, f in
+                                                 factors.items()}] * design.center)])
+        table.insert(0, "point_type", ["factorial"] * (len(table) - design.center)
+                     + ["center"] * design.center)
+        if seed is not None:
+            table = table.sample(frac=1.0, random_state=seed)
+        return table.reset_index(drop=True)
+    if design.type == "pb":
+        made = doe.plackett_burman(ranges, seed=seed, dummies=design.dummies, runs=design.runs,
+                                   center=design.center)
+    elif design.type == "ccd":
+        made = doe.central_composite(ranges, center=design.center, alpha=design.alpha,
+                                     seed=seed, range_at=design.range_at)
+    else:
+        made = doe.box_behnken(ranges, center=design.center, seed=seed)
+    natural = {name: made[f"{name}{NATURAL_SUFFIX}"] for name in factors}
+    coded = {f"{name}_coded": made[name] for name in factors}
+    return pd.DataFrame({"point_type": made["point_type"], **natural, **coded})
+
+
+def _conditions(spec: CampaignSpec) -> list[dict[str, float]]:
+    names = list(spec.conditions)
+    return [dict(zip(names, values, strict=True))
+            for values in itertools.product(*spec.conditions.values())] or [{}]
+
+
+def plan_runs(spec: CampaignSpec, test: PhysicalTest) -> pd.DataFrame:
+    """The run table: meta columns, then every deck parameter's value.
+
+    Random-seed parameters the deck declares get a distinct prime per point and replicate, so
+    replicated points (e.g. CCD centre points) are independent DEM realisations.
+    """
+    parameters: Mapping[str, Parameter] = test.parameters()
+    for group, names in (("fixed", spec.fixed), ("factors", spec.factors),
+                         ("conditions", spec.conditions)):
+        for name in names:
+            if name not in parameters:
+                known = ", ".join(sorted(parameters))
+                raise RicecalError(f"{group}.{name}: not a parameter of test {test.name!r} "
+                                   f"(known: {known})")
+    points = design_points(spec.design, spec.factors)
+    rows: list[dict[str, Value]] = []
+    for point_index, point in enumerate(points.to_dict("records"), start=1):
+        for condition in _conditions(spec):
+            for replicate in range(1, spec.replicates + 1):
+                values: dict[str, Value] = {n: p.default for n, p in parameters.items()}
+                values.update(spec.fixed)
+                values.update({n: float(point[n]) for n in spec.factors})
+                values.update(condition)
+                for k, name in enumerate(SEED_PARAMETERS):
+                    if name in parameters and name not in spec.fixed:
+                        values[name] = prime_seed(spec.design.seed, point_index, replicate,
+                                                  tuple(sorted(condition.items())), k)
+                extra = {k: v for k, v in point.items() if k.endswith("_coded")}
+                rows.append({"run": len(rows) + 1, "point": point_index, "replicate": replicate,
+                             "point_type": point["point_type"], **extra, **values})
+    table = pd.DataFrame(rows)
+    check_table(table, parameters, spec)
+    return table
+
+
+def check_table(table: pd.DataFrame, parameters: Mapping[str, Parameter],
+                spec: CampaignSpec) -> None:
+    """Every planned value must be inside its parameter's allowed range."""
+    for row in table.to_dict("records"):
+        for name, parameter in parameters.items():
+            value = row[name]
+            if isinstance(value, float) and parameter.integer and value.is_integer():
+                value = int(value)
+            field = ("factors" if name in spec.factors else "conditions"
+                     if name in spec.conditions else "fixed" if name in spec.fixed
+                     else "default")
+            try:
+                check_value(name, value, parameter)
+            except RicecalError as error:
+                raise RicecalError(f"{field}.{error} (run {row['run']})") from None
+
+
+def run_values(row: Mapping[str, object], parameters: Mapping[str, Parameter]) -> dict[str, Value]:
+    """The deck values of one planned row, with whole numbers back as ints."""
+    values: dict[str, Value] = {}
+    for name, parameter in parameters.items():
+        value = row[name]
+        if isinstance(value, np.generic):
+            value = value.item()
+        if parameter.integer and isinstance(value, float) and value.is_integer():
+            value = int(value)
+        values[name] = value  # type: ignore[assignment]
+    return values

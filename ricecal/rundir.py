@@ -1,0 +1,83 @@
+"""Run folders named by a hash of everything that determines the run, and their cache.
+
+A folder ``runs/<hash>`` holds the deck, the files it reads, the engine's output and, once the
+run finished and its responses were read, ``result.json``; that file is the only mark of a
+finished run. Staging happens in a private folder that is renamed into place, so a run folder
+is never half-prepared.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import uuid
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from ricecal.atomic import write_json_atomic, write_text_atomic
+from ricecal.engine import Engine
+from ricecal.physical.base import PhysicalTest, Value
+
+PROTOCOL = "ricecal-run-1"
+DECK_NAME = "in.liggghts"
+RESULT_NAME = "result.json"
+PARAMS_NAME = "params.json"
+HASH_LENGTH = 16
+
+
+@dataclass(frozen=True)
+class PreparedRun:
+    """A run folder ready to execute (or already finished: ``cached``)."""
+
+    run_hash: str
+    run_dir: Path
+    cached: bool
+
+
+def input_hash(folder: Path, engine: Engine) -> str:
+    """Hash of every file in ``folder`` (names and bytes) and the engine identity."""
+    digest = hashlib.sha256(f"{PROTOCOL}\n{engine.kind}\n{engine.identity}\n".encode())
+    for path in sorted(p for p in folder.rglob("*") if p.is_file()):
+        digest.update(path.relative_to(folder).as_posix().encode() + b"\0")
+        digest.update(hashlib.sha256(path.read_bytes()).digest())
+    return digest.hexdigest()[:HASH_LENGTH]
+
+
+def read_result(run_dir: Path) -> dict | None:
+    """The finished run's result, or None if the run is not finished."""
+    try:
+        return json.loads((run_dir / RESULT_NAME).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def stage_run(
+    runs_dir: Path,
+    test: PhysicalTest,
+    params: Mapping[str, Value],
+    deck: str,
+    engine: Engine,
+) -> PreparedRun:
+    """Write deck and inputs, hash them, and move them to ``runs_dir/<hash>`` unless finished."""
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    staging = runs_dir / f".staging-{uuid.uuid4().hex}"
+    staging.mkdir()
+    try:
+        write_text_atomic(staging / DECK_NAME, deck)
+        test.prepare(params, staging)
+        run_hash = input_hash(staging, engine)
+        final = runs_dir / run_hash
+        if read_result(final) is not None:
+            shutil.rmtree(staging)
+            return PreparedRun(run_hash, final, cached=True)
+        record = {"params": dict(params), "engine": engine.identity}
+        write_json_atomic(staging / PARAMS_NAME, record)
+        if final.exists():
+            shutil.rmtree(final)
+        staging.rename(final)
+        return PreparedRun(run_hash, final, cached=False)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging, ignore_errors=True)

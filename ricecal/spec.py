@@ -1,0 +1,227 @@
+"""The campaign spec (YAML): validated models, and loading with one-line errors.
+
+Every error names the file, the field path and what was expected.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Literal
+
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StrictFloat,
+    StrictInt,
+    StringConstraints,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from ricecal.errors import RicecalError
+
+NAME_PATTERN = r"^[a-z][a-z0-9_]{0,63}$"
+WORD_PATTERN = r"^[A-Za-z0-9_.+-]{1,64}$"
+FILE_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}$"
+
+Name = Annotated[str, StringConstraints(pattern=NAME_PATTERN)]
+Word = Annotated[str, StringConstraints(pattern=WORD_PATTERN)]
+FileName = Annotated[str, StringConstraints(pattern=FILE_PATTERN)]
+Number = StrictInt | StrictFloat
+Value = StrictInt | StrictFloat | Word
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _finite(value: float) -> float:
+    if not math.isfinite(value):
+        raise ValueError("must be a finite number")
+    return value
+
+
+class FactorSpec(_Model):
+    """A design factor: coded -1 and +1 are ``low`` and ``high`` in natural units."""
+
+    low: Number
+    high: Number
+
+    @model_validator(mode="after")
+    def _ordered(self) -> FactorSpec:
+        _finite(self.low)
+        _finite(self.high)
+        if not self.low < self.high:
+            raise ValueError(f"low ({self.low}) must be below high ({self.high})")
+        return self
+
+
+class ParameterSpec(_Model):
+    """A parameter declared by a spec for a plain ``deck`` test."""
+
+    default: Value
+    low: Number | None = None
+    high: Number | None = None
+    choices: list[Word] | None = None
+    integer: bool = False
+
+
+class DesignSpec(_Model):
+    """Which design of experiments to run over the factors."""
+
+    type: Literal["single", "points", "full", "pb", "ccd", "bbd"]
+    center: Annotated[int, Field(ge=0, le=50)] = 0
+    alpha: Literal["rotatable", "face", "orthogonal"] = "rotatable"
+    levels: Annotated[int, Field(ge=2, le=9)] = 2
+    seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 0
+    randomize: bool = True
+    range_at: Literal["factorial", "axial"] = "factorial"
+    runs: Annotated[int, Field(ge=4, le=96)] | None = None
+    dummies: Annotated[int, Field(ge=0, le=90)] | None = None
+    points: list[dict[Name, Number]] | None = None
+
+    @model_validator(mode="after")
+    def _points_given(self) -> DesignSpec:
+        if self.type == "points" and not self.points:
+            raise ValueError("design type 'points' needs a non-empty 'points' list")
+        if self.type != "points" and self.points is not None:
+            raise ValueError(f"'points' is only for design type 'points', not {self.type!r}")
+        return self
+
+
+class ResponseSpec(_Model):
+    """Where a plain deck's response comes from."""
+
+    source: Literal["thermo", "table"]
+    column: Annotated[str, StringConstraints(pattern=r"^[A-Za-z0-9_\[\]]{1,64}$")]
+    file: FileName | None = None
+    reduce: Literal["last", "max", "min", "mean", "absmax"] = "last"
+
+    @model_validator(mode="after")
+    def _file_for_table(self) -> ResponseSpec:
+        if self.source == "table" and self.file is None:
+            raise ValueError("a 'table' response needs 'file'")
+        return self
+
+
+class RunSettings(_Model):
+    """How runs are executed."""
+
+    workers: Annotated[int, Field(ge=1, le=512)] | None = None
+    timeout_s: Annotated[float, Field(gt=0, le=7 * 24 * 3600)] = 3600.0
+    retries: Annotated[int, Field(ge=0, le=10)] = 1
+    timestep_warning: Literal["ignore", "warn", "fail"] = "warn"
+
+
+class CampaignSpec(_Model):
+    """A whole campaign: the test, its parameters, the design and how to run it."""
+
+    name: Name
+    test: Name
+    template: str | None = None
+    files: list[Annotated[str, StringConstraints(pattern=r"^[A-Za-z0-9_./-]{1,255}$")]] = []
+    parameters: dict[Name, ParameterSpec] = {}
+    fixed: dict[Name, Value] = {}
+    factors: dict[Name, FactorSpec] = {}
+    design: DesignSpec = DesignSpec(type="single")
+    conditions: dict[Name, list[Number]] = {}
+    replicates: Annotated[int, Field(ge=1, le=100)] = 1
+    responses: dict[Name, ResponseSpec] = {}
+    targets: dict[Name, Number] = {}
+    run: RunSettings = RunSettings()
+    output: str | None = None
+
+    @field_validator("fixed", "targets")
+    @classmethod
+    def _finite_values(cls, values: dict) -> dict:
+        for key, value in values.items():
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ValueError(f"{key}: must be a finite number")
+        return values
+
+    @model_validator(mode="after")
+    def _consistent(self) -> CampaignSpec:
+        overlap = set(self.factors) & (set(self.fixed) | set(self.conditions))
+        if overlap:
+            raise ValueError(f"{sorted(overlap)} both varied and fixed/conditions")
+        if self.design.type in ("pb", "ccd", "bbd", "full") and not self.factors:
+            raise ValueError(f"design {self.design.type!r} needs 'factors'")
+        if self.design.type == "bbd" and len(self.factors) < 3:
+            raise ValueError("a Box-Behnken design needs at least 3 factors")
+        if self.test == "deck" and self.template is None:
+            raise ValueError("test 'deck' needs 'template'")
+        for key in self.targets:
+            if self.responses and key not in self.responses:
+                raise ValueError(f"target {key!r} is not a declared response")
+        return self
+
+
+_TYPE_TAGS = re.compile(r"^(int|float|str|bool|constrained-str|function-[a-z]+\[.*\]|"
+                        r"literal\[.*\]|union\[.*\]|list\[.*\]|dict\[.*\])$")
+
+
+def _clean_location(location: tuple) -> tuple:
+    """Drop pydantic's union/type tags from an error location, keeping field names and indices."""
+    return tuple(part for part in location if not _TYPE_TAGS.match(str(part)))
+
+
+def _describe(error: dict, alternatives: list[str]) -> str:
+    kind = error["type"]
+    if kind == "extra_forbidden":
+        return "unknown field"
+    if kind == "missing":
+        return "required field is missing"
+    shown = repr(error["input"])[:60]
+    textual = any(k.startswith("string") for k in alternatives)
+    if kind.startswith(("int_", "float_")) and not textual:
+        return f"expected a number, got {shown}"
+    pattern = error.get("ctx", {}).get("pattern")
+    if len(alternatives) == 1 and pattern == NAME_PATTERN:
+        return f"expected a lower-case name (a-z, 0-9, _), got {shown}"
+    if len(alternatives) == 1 and pattern == FILE_PATTERN:
+        return f"expected a plain file name in the run folder, got {shown}"
+    if len(alternatives) > 1 or kind == "string_pattern_mismatch":
+        return ("expected a finite number or a plain word (letters, digits, _ . + -; no spaces, "
+                f"quotes or newlines), got {shown}")
+    return error["msg"].removeprefix("Value error, ")
+
+
+def parse_spec(data: object, source: str) -> CampaignSpec:
+    """Validate already-loaded YAML data; ``source`` names it in errors."""
+    if not isinstance(data, dict):
+        raise RicecalError(f"{source}: expected a mapping of fields at the top level")
+    try:
+        return CampaignSpec.model_validate(data)
+    except ValidationError as error:
+        errors = error.errors()
+        location = _clean_location(errors[0]["loc"])
+        same = [e for e in errors if _clean_location(e["loc"]) == location]
+        others = len({_clean_location(e["loc"]) for e in errors}) - 1
+        field = ".".join(str(part) for part in location) or "(top level)"
+        more = f" (and {others} more field(s))" if others else ""
+        message = _describe(same[0], [e["type"] for e in same])
+        raise RicecalError(f"{source}: {field}: {message}{more}") from None
+
+
+def load_spec(path: str | Path) -> CampaignSpec:
+    """Read and validate a spec YAML file."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise RicecalError(f"{path}: spec file not found") from None
+    except OSError as error:
+        raise RicecalError(f"{path}: cannot read spec ({error.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(error, "problem", None) or "invalid YAML"
+        raise RicecalError(f"{path}: malformed YAML{where}: {problem}") from None
+    return parse_spec(data, str(path))
