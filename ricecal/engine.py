@@ -12,6 +12,7 @@ from pathlib import Path
 
 from ricecal.errors import RicecalError
 
+STDBUF = shutil.which("stdbuf")
 INSTALL_HINT = "run 'make install' (installs liggghts libliggghts-dev libopenmpi-dev)"
 
 
@@ -24,8 +25,13 @@ class Engine:
     identity: str
 
     def command(self, deck: str = "in.liggghts", log: str = "log.liggghts") -> list[str]:
-        """The command line that runs ``deck`` inside a run folder."""
-        return [str(self.path), "-in", deck, "-log", log, "-echo", "none"]
+        """The command line that runs ``deck`` inside a run folder.
+
+        LIGGGHTS aborts through MPI on an error without flushing its output, which loses the
+        error message when stdout is a file; ``stdbuf -oL`` makes stdout line-buffered.
+        """
+        prefix = [STDBUF, "-oL", "-eL"] if STDBUF else []
+        return [*prefix, str(self.path), "-in", deck, "-log", log, "-echo", "none"]
 
 
 def _file_digest(path: Path) -> str:

@@ -9,6 +9,7 @@ import ctypes
 import os
 import re
 import signal
+import socket
 import subprocess
 import threading
 import time
@@ -51,6 +52,7 @@ class RunOutcome:
     engine_wall_s: float
     attempts: int
     warnings: list[str] = field(default_factory=list)
+    executed_by: str = field(default_factory=lambda: f"{socket.gethostname()}:{os.getpid()}")
 
     def to_dict(self) -> dict:
         data = asdict(self)

@@ -5,11 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ricecal.campaign import execute_table, summary_table, write_campaign_record
 from ricecal.errors import RicecalError
-from ricecal.physical import make_test
-from ricecal.plan import plan_runs
-from ricecal.spec import load_spec
 
 NAME = "run"
 HELP = "run a campaign (design x conditions x replicates) from a spec YAML"
@@ -29,9 +25,17 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ricecal.campaign import execute_table, summary_table, write_campaign_record
+    from ricecal.physical import make_test
+    from ricecal.plan import plan_runs
+    from ricecal.spec import load_spec
+
     spec = load_spec(args.spec)
-    test = make_test(spec, args.spec.resolve().parent)
-    table = plan_runs(spec, test)
+    try:
+        test = make_test(spec, args.spec.resolve().parent)
+        table = plan_runs(spec, test)
+    except RicecalError as error:
+        raise RicecalError(f"{args.spec}: {error}") from None
     out = args.out or Path(spec.output or f"results/{spec.name}")
     if args.workers is not None and args.workers < 1:
         raise RicecalError(f"--workers: expected at least 1, got {args.workers}")
@@ -49,4 +53,10 @@ def run(args: argparse.Namespace) -> int:
         return 0
     write_campaign_record(result.out_dir, spec.model_dump(mode="json"), result)
     print(summary_table(result, [*spec.factors, *spec.conditions], responses))
-    return 0 if result.missing.empty else 1
+    if not result.missing.empty:
+        first = result.missing.iloc[0]
+        raise RicecalError(
+            f"{result.out_dir / 'ledger.csv'}: {len(result.missing)} of {len(result.ledger)} runs "
+            f"failed; finished runs are kept (run {first['run']}: {first['status']}: "
+            f"{first['message']} [{first['run_dir']}])")
+    return 0

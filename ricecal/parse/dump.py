@@ -45,7 +45,10 @@ def _frame_at(lines: list[str], start: int, path: Path) -> tuple[DumpFrame, int]
                 raise ValueError(f"{data.shape[1]} values per line, header has {len(columns)}")
         else:
             data = np.empty((0, len(columns)))
-    except (IndexError, ValueError) as error:
+    except IndexError:
+        raise RicecalError(f"{path}: malformed dump frame at line {start + 1}: file ends inside "
+                           "the frame") from None
+    except ValueError as error:
         raise RicecalError(f"{path}: malformed dump frame at line {start + 1}: {error}") from None
     atoms = pd.DataFrame(data, columns=columns)
     for name in ("id", "type", "mol", "id_multisphere"):
