@@ -12,7 +12,8 @@ ROOT = Path(__file__).resolve().parent.parent
 DECKS = ROOT / "tests" / "decks"
 
 
-def run_cli(*args: str, cwd: Path | None = None, timeout: float = 600) -> subprocess.CompletedProcess:
+def run_cli(*args: str, cwd: Path | None = None,
+            timeout: float = 600) -> subprocess.CompletedProcess:
     """Run the ``ricecal`` console script as a user would."""
     command = [str(Path(sys.executable).parent / "ricecal"), *args]
     return subprocess.run(command, capture_output=True, text=True, cwd=cwd, timeout=timeout)

@@ -109,8 +109,8 @@ def test_cache_reuses_finished_runs_and_new_inputs_rerun(tmp_path: Path, cli) ->
     assert again.returncode == 0
     assert "0 executed, 2 cached" in again.stdout
     assert {p: p.stat().st_mtime_ns for p in out.glob("runs/*/result.json")} == results
-    changed = _write(tmp_path, FALL.replace("restitution: {default: 0.5", "restitution: "
-                                                                          "{default: 0.4"), "b.yaml")
+    lower = FALL.replace("restitution: {default: 0.5", "restitution: {default: 0.4")
+    changed = _write(tmp_path, lower, "b.yaml")
     third = cli("run", str(changed), "--out", str(out), "--no-progress")
     assert "2 executed, 0 cached" in third.stdout
     assert len(list(out.glob("runs/*/result.json"))) == 4
