@@ -85,11 +85,15 @@ def execute_table(
     dry_run: bool = False,
     progress: bool = True,
     label: str = "runs",
+    runs_dir: Path | None = None,
 ) -> CampaignResult:
-    """Run every row of a planned table (see :func:`ricecal.plan.plan_runs`)."""
+    """Run every row of a planned table (see :func:`ricecal.plan.plan_runs`).
+
+    Run folders go to ``runs_dir`` (default ``out_dir/runs``), the ledger to ``out_dir``.
+    """
     start = time.perf_counter()
     out_dir = Path(out_dir).resolve()
-    runs_dir = out_dir / "runs"
+    runs_dir = Path(runs_dir).resolve() if runs_dir else out_dir / "runs"
     engine = resolve_engine(test.engine)
     parameters = test.parameters()
     ledger = table.copy()

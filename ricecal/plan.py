@@ -63,11 +63,7 @@ def _conditions(spec: CampaignSpec) -> list[dict[str, float]]:
 
 
 def plan_runs(spec: CampaignSpec, test: PhysicalTest) -> pd.DataFrame:
-    """The run table: meta columns, then every deck parameter's value.
-
-    Random-seed parameters the deck declares get a distinct prime per point and replicate, so
-    replicated points (e.g. CCD centre points) are independent DEM realisations.
-    """
+    """The run table of a campaign spec: meta columns, then every deck parameter's value."""
     parameters: Mapping[str, Parameter] = test.parameters()
     for group, names in (("fixed", spec.fixed), ("factors", spec.factors),
                          ("conditions", spec.conditions)):
@@ -77,37 +73,60 @@ def plan_runs(spec: CampaignSpec, test: PhysicalTest) -> pd.DataFrame:
                 raise RicecalError(f"{group}.{name}: not a parameter of test {test.name!r} "
                                    f"(known: {known})")
     points = design_points(spec.design, spec.factors)
-    rows: list[dict[str, Value]] = []
-    for point_index, point in enumerate(points.to_dict("records"), start=1):
-        for condition in _conditions(spec):
-            for replicate in range(1, spec.replicates + 1):
-                values: dict[str, Value] = {n: p.default for n, p in parameters.items()}
-                values.update(spec.fixed)
-                values.update({n: float(point[n]) for n in spec.factors})
-                values.update(condition)
-                for k, name in enumerate(SEED_PARAMETERS):
-                    if name in parameters and name not in spec.fixed:
-                        values[name] = prime_seed(spec.design.seed, point_index, replicate,
-                                                  tuple(sorted(condition.items())), k)
-                extra = {k: v for k, v in point.items() if k.endswith("_coded")}
-                rows.append({"run": len(rows) + 1, "point": point_index, "replicate": replicate,
-                             "point_type": point["point_type"], **extra, **values})
-    table = pd.DataFrame(rows)
-    check_table(table, parameters, spec)
+    table = build_table(test, spec.fixed, points, list(spec.factors), _conditions(spec),
+                        spec.replicates, seed_key=(spec.design.seed,))
+    groups = {**{n: "fixed" for n in spec.fixed}, **{n: "factors" for n in spec.factors},
+              **{n: "conditions" for n in spec.conditions}}
+    check_table(table, parameters, groups)
     return table
 
 
+def build_table(
+    test: PhysicalTest,
+    fixed: Mapping[str, Value],
+    points: pd.DataFrame,
+    factors: list[str],
+    conditions: list[dict[str, float]] | None = None,
+    replicates: int = 1,
+    seed_key: tuple = (),
+) -> pd.DataFrame:
+    """Rows = points x conditions x replicates, each with every deck parameter's value.
+
+    Random-seed parameters the deck declares get a distinct prime per point, condition and
+    replicate (keyed by ``seed_key``), so replicated points (e.g. CCD centre points) are
+    independent DEM realisations.
+    """
+    parameters: Mapping[str, Parameter] = test.parameters()
+    rows: list[dict[str, Value]] = []
+    for point_index, point in enumerate(points.to_dict("records"), start=1):
+        for condition in conditions or [{}]:
+            for replicate in range(1, replicates + 1):
+                values: dict[str, Value] = {n: p.default for n, p in parameters.items()}
+                values.update(fixed)
+                values.update({n: float(point[n]) for n in factors})
+                values.update(condition)
+                for k, name in enumerate(SEED_PARAMETERS):
+                    if name in parameters and name not in fixed:
+                        values[name] = prime_seed(*seed_key, point_index, replicate,
+                                                  tuple(sorted(condition.items())), k)
+                extra = {k: v for k, v in point.items() if k.endswith("_coded")}
+                rows.append({"run": len(rows) + 1, "point": point_index, "replicate": replicate,
+                             "point_type": point.get("point_type", "given"), **extra, **values})
+    return pd.DataFrame(rows)
+
+
 def check_table(table: pd.DataFrame, parameters: Mapping[str, Parameter],
-                spec: CampaignSpec) -> None:
-    """Every planned value must be inside its parameter's allowed range."""
+                groups: Mapping[str, str]) -> None:
+    """Every planned value must be inside its parameter's allowed range.
+
+    ``groups`` names where a value came from (``fixed``, ``factors``...) for the error message.
+    """
     for row in table.to_dict("records"):
         for name, parameter in parameters.items():
             value = row[name]
             if isinstance(value, float) and parameter.integer and value.is_integer():
                 value = int(value)
-            field = ("factors" if name in spec.factors else "conditions"
-                     if name in spec.conditions else "fixed" if name in spec.fixed
-                     else "default")
+            field = groups.get(name, "default")
             try:
                 check_value(name, value, parameter)
             except RicecalError as error:

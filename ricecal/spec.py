@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Literal, TypeVar
 
 import yaml
 from pydantic import (
@@ -34,6 +34,7 @@ Word = Annotated[str, StringConstraints(pattern=WORD_PATTERN)]
 FileName = Annotated[str, StringConstraints(pattern=FILE_PATTERN)]
 Number = StrictInt | StrictFloat
 Value = StrictInt | StrictFloat | Word
+M = TypeVar("M", bound=BaseModel)
 
 
 class _Model(BaseModel):
@@ -191,12 +192,12 @@ def _describe(error: dict, alternatives: list[str]) -> str:
     return error["msg"].removeprefix("Value error, ")
 
 
-def parse_spec(data: object, source: str) -> CampaignSpec:
-    """Validate already-loaded YAML data; ``source`` names it in errors."""
+def parse_model(model: type[M], data: object, source: str) -> M:
+    """Validate loaded YAML data against ``model``; ``source`` names the file in errors."""
     if not isinstance(data, dict):
         raise RicecalError(f"{source}: expected a mapping of fields at the top level")
     try:
-        return CampaignSpec.model_validate(data)
+        return model.model_validate(data)
     except ValidationError as error:
         errors = error.errors()
         location = _clean_location(errors[0]["loc"])
@@ -208,8 +209,13 @@ def parse_spec(data: object, source: str) -> CampaignSpec:
         raise RicecalError(f"{source}: {field}: {message}{more}") from None
 
 
-def load_spec(path: str | Path) -> CampaignSpec:
-    """Read and validate a spec YAML file."""
+def parse_spec(data: object, source: str) -> CampaignSpec:
+    """Validate already-loaded campaign YAML data; ``source`` names it in errors."""
+    return parse_model(CampaignSpec, data, source)
+
+
+def read_yaml(path: str | Path) -> object:
+    """Load a YAML file; missing file or malformed YAML is a one-line error naming it."""
     path = Path(path)
     try:
         text = path.read_text()
@@ -218,10 +224,14 @@ def load_spec(path: str | Path) -> CampaignSpec:
     except OSError as error:
         raise RicecalError(f"{path}: cannot read spec ({error.strerror})") from None
     try:
-        data = yaml.safe_load(text)
+        return yaml.safe_load(text)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(error, "problem", None) or "invalid YAML"
         raise RicecalError(f"{path}: malformed YAML{where}: {problem}") from None
-    return parse_spec(data, str(path))
+
+
+def load_spec(path: str | Path) -> CampaignSpec:
+    """Read and validate a campaign spec YAML file."""
+    return parse_spec(read_yaml(path), str(path))

@@ -15,7 +15,7 @@ BUILT_IN = {
     "belt": ("ricecal.physical.belt", "BeltTest"),
 }
 
-__all__ = ["BUILT_IN", "Parameter", "PhysicalTest", "Value", "make_test"]
+__all__ = ["BUILT_IN", "Parameter", "PhysicalTest", "Value", "make_named_test", "make_test"]
 
 
 def make_test(spec: CampaignSpec, spec_dir: Path) -> PhysicalTest:
@@ -31,14 +31,19 @@ def make_test(spec: CampaignSpec, spec_dir: Path) -> PhysicalTest:
             if not path.is_file():
                 raise RicecalError(f"files.{index}: {path}: file not found")
         return DeckTest(template, spec.parameters, spec.responses, files)
-    if spec.test not in BUILT_IN:
+    return make_named_test(spec.test)
+
+
+def make_named_test(name: str) -> PhysicalTest:
+    """A built-in test by name."""
+    if name not in BUILT_IN:
         known = ", ".join(["deck", *BUILT_IN])
-        raise RicecalError(f"test: unknown test {spec.test!r} (expected one of {known})")
-    module_name, class_name = BUILT_IN[spec.test]
+        raise RicecalError(f"test: unknown test {name!r} (expected one of {known})")
+    module_name, class_name = BUILT_IN[name]
     try:
         module = importlib.import_module(module_name)
     except ModuleNotFoundError as error:
         if error.name != module_name:
             raise
-        raise RicecalError(f"test: {spec.test!r} is not available in this version") from None
+        raise RicecalError(f"test: {name!r} is not available in this version") from None
     return getattr(module, class_name)()

@@ -1,0 +1,113 @@
+"""Run a whole calibration chain for each case and write its record and report."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from ricecal.atomic import write_json_atomic
+from ricecal.chain.report import write_report
+from ricecal.chain.spec import CaseSpec, ChainSpec
+from ricecal.chain.stages import (
+    StageContext,
+    run_ascent,
+    run_screen,
+    run_surface,
+    run_sweeps,
+    run_verify,
+    surface_ranges,
+)
+from ricecal.errors import RicecalError
+from ricecal.physical import make_named_test
+from ricecal.physical.base import PhysicalTest
+
+
+def _check_names(spec: ChainSpec, test: PhysicalTest) -> None:
+    known = test.parameters()
+    groups = {"fixed": spec.fixed, "quick": spec.quick}
+    for name, case in spec.cases.items():
+        groups[f"cases.{name}.fixed"] = case.fixed
+    if spec.screen:
+        groups["screen.factors"] = spec.screen.factors
+    if spec.surface.factors:
+        groups["surface.factors"] = spec.surface.factors
+    for group, names in groups.items():
+        for name in names:
+            if name not in known:
+                raise RicecalError(f"{group}.{name}: not a parameter of test {test.name!r} "
+                                   f"(known: {', '.join(sorted(known))})")
+
+
+def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTest,
+                   case_dir: Path, *, quick: bool, workers: int | None, scheduler: str | None,
+                   progress: bool) -> dict:
+    """All stages of one case; returns its calibration record (also written to disk)."""
+    start = time.perf_counter()
+    base = {**spec.fixed, **case.fixed, **(spec.quick if quick else {})}
+    ctx = StageContext(test, base, case_dir, spec.run, spec.response, float(case.target),
+                       workers, scheduler, progress)
+    sweeps = run_sweeps(ctx, spec.sweeps) if spec.sweeps else None
+    screen = run_screen(ctx, spec.screen) if spec.screen else None
+    ascent = run_ascent(ctx, spec.ascent, screen) if spec.ascent and screen else None
+    limits = spec.ascent.limits if spec.ascent else {}
+    ranges = surface_ranges(spec.surface, screen, ascent, limits)
+    surface = run_surface(ctx, spec.surface, ranges)
+    point = dict(zip(surface.solution.factors, surface.solution.point_natural.tolist(),
+                     strict=True))
+    verify = run_verify(ctx, spec.verify, point)
+    rel_error = abs(verify.mean - case.target) / abs(case.target)
+    artifacts: list[str] = []
+    if hasattr(test, "report_artifacts"):
+        artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir)]
+    run_dirs = sorted({d for r in ctx.runs for d in r.ledger["run_dir"]})
+    record = {
+        "case": name,
+        "test": spec.test,
+        "response": spec.response,
+        spec.target_key: float(case.target),
+        "target_source": case.target_source or spec.target_source,
+        "calibrated": {**{k: v for k, v in base.items() if k in point}, **point},
+        "fixed": base,
+        "verification": {spec.response: verify.mean, "replicates": verify.responses,
+                         "rel_error": rel_error, "within_tolerance":
+                         bool(rel_error <= spec.verify.tolerance),
+                         "tolerance": spec.verify.tolerance, "run_dirs": verify.run_dirs},
+        "solution": surface.solution.to_dict(),
+        "surface_ranges": {n: list(r) for n, r in ranges.items()},
+        "screen": None if screen is None else {
+            "chosen": screen.chosen,
+            "effects": screen.effects.to_dict("records"),
+        },
+        "ascent": None if ascent is None else {
+            "best": ascent.best, "best_response": ascent.best_response,
+            "path": ascent.path.to_dict("records"),
+        },
+        "sweeps": None if sweeps is None else sweeps.to_dict("records"),
+        "paper": spec.paper,
+        "runs": len(run_dirs),
+        "executed": sum(r.executed for r in ctx.runs),
+        "run_dirs": run_dirs,
+        "artifacts": artifacts,
+        "quick": quick,
+        "wall_s": time.perf_counter() - start,
+        "engine_wall_s": sum(r.engine_wall_s for r in ctx.runs),
+    }
+    write_json_atomic(case_dir / "calibration.json", record)
+    write_report(case_dir, spec, record, surface)
+    return record
+
+
+def calibrate(spec: ChainSpec, out_dir: Path, *, quick: bool = False,
+              workers: int | None = None, scheduler: str | None = None,
+              progress: bool = True) -> list[dict]:
+    """Every case of the chain; a single-target chain writes straight into ``out_dir``."""
+    test = make_named_test(spec.test)
+    _check_names(spec, test)
+    cases = spec.case_list()
+    records = []
+    for name, case in cases:
+        case_dir = out_dir if not spec.cases else out_dir / name
+        records.append(calibrate_case(spec, name, case, test, case_dir, quick=quick,
+                                      workers=workers or spec.run.workers, scheduler=scheduler,
+                                      progress=progress))
+    return records

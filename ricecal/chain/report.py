@@ -1,0 +1,79 @@
+"""``report.md`` of one calibrated case: what was run, decided and measured."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from ricecal.atomic import write_text_atomic
+from ricecal.chain.spec import ChainSpec
+
+
+def _table(frame: pd.DataFrame) -> str:
+    """A Markdown table (numbers to 4 significant digits)."""
+    def cell(value: object) -> str:
+        return f"{value:.4g}" if isinstance(value, float) else str(value)
+
+    head = "| " + " | ".join(map(str, frame.columns)) + " |"
+    rule = "|" + "---|" * len(frame.columns)
+    rows = ["| " + " | ".join(cell(v) for v in row) + " |" for row in frame.itertuples(index=False)]
+    return "\n".join([head, rule, *rows])
+
+
+def _relative(path: str | Path, folder: Path) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(folder.resolve()))
+    except ValueError:
+        return str(path)
+
+
+def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path:
+    """Write ``report.md`` beside ``calibration.json``."""
+    response = record["response"]
+    verification = record["verification"]
+    lines = [
+        f"# Calibration: {spec.name} / {record['case']}",
+        "",
+        f"Target {response} = {record[spec.target_key]:.4g} ({record['target_source'] or 'given'});"
+        f" {record['runs']} LIGGGHTS runs ({record['executed']} executed now), wall "
+        f"{record['wall_s'] / 60:.1f} min{' (quick preset)' if record['quick'] else ''}.",
+        "",
+        "## Result",
+        "",
+    ]
+    calibrated = pd.DataFrame({"parameter": list(record["calibrated"]),
+                               "calibrated": list(record["calibrated"].values())})
+    if spec.paper:
+        calibrated["paper"] = [spec.paper.get(n, "") for n in calibrated["parameter"]]
+    lines += [_table(calibrated), ""]
+    ok = "within" if verification["within_tolerance"] else "NOT within"
+    lines += [
+        f"Verification ({len(verification['replicates'])} fresh runs): {response} = "
+        f"{verification[response]:.4g} (runs: "
+        f"{', '.join(f'{v:.4g}' for v in verification['replicates'])}), relative error "
+        f"{100 * verification['rel_error']:.2f} % — {ok} the {100 * verification['tolerance']:.0f}"
+        f" % tolerance.",
+        "",
+        f"Solve: {record['solution']['message']}",
+        "",
+    ]
+    if record["screen"]:
+        effects = pd.DataFrame(record["screen"]["effects"])
+        keep = [c for c in ("factor", "effect", "contribution", "t", "p", "significant")
+                if c in effects]
+        lines += ["## Screening (Plackett-Burman)", "", _table(effects[keep]), "",
+                  f"Kept for the next stages: {', '.join(record['screen']['chosen'])}.", ""]
+    if record["ascent"]:
+        path = pd.DataFrame(record["ascent"]["path"])
+        lines += ["## Steepest ascent", "", _table(path), "",
+                  f"Best step: {record['ascent']['best']} with {response} = "
+                  f"{record['ascent']['best_response']:.4g}.", ""]
+    lines += ["## Response surface", "",
+              f"Ranges (coded -1..+1): {record['surface_ranges']}.", "", "```",
+              (case_dir / "surface" / "anova.txt").read_text().rstrip(), "```", ""]
+    images = sorted((case_dir / "surface").glob("*.png")) + [Path(p) for p in record["artifacts"]]
+    lines += ["## Figures", ""] + [f"![{p.stem}]({_relative(p, case_dir)})" for p in images]
+    path = case_dir / "report.md"
+    write_text_atomic(path, "\n".join(lines) + "\n")
+    return path

@@ -1,0 +1,234 @@
+"""The stages of a calibration chain; each plans runs, executes them and analyses the result.
+
+Every stage writes its ledger and analysis into its own folder of the case; all run folders
+share the case's ``runs/`` cache, so re-running a chain re-executes nothing that finished and
+reaches the same decisions from the same results.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ricecal import doe, rsm
+from ricecal.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
+from ricecal.campaign import CampaignResult, execute_table
+from ricecal.chain.spec import AscentStage, ScreenStage, SurfaceStage, SweepStage, VerifyStage
+from ricecal.doe.coding import NATURAL_SUFFIX
+from ricecal.errors import RicecalError
+from ricecal.physical.base import PhysicalTest, Value
+from ricecal.plan import build_table, check_table, design_points
+from ricecal.rsm import plots
+from ricecal.rsm.report import anova_text
+from ricecal.spec import FactorSpec, RunSettings
+
+
+@dataclass
+class StageContext:
+    """What every stage of one case needs."""
+
+    test: PhysicalTest
+    base: dict[str, Value]
+    case_dir: Path
+    settings: RunSettings
+    response: str
+    target: float
+    workers: int | None = None
+    scheduler: str | None = None
+    progress: bool = True
+    runs: list[CampaignResult] = field(default_factory=list)
+
+    def execute(self, stage: str, points: pd.DataFrame, factors: list[str], replicates: int = 1,
+                fixed: Mapping[str, Value] | None = None) -> pd.DataFrame:
+        """Run the points (natural factor columns) of one stage; return its ledger."""
+        base = {**self.base, **(fixed or {})}
+        table = build_table(self.test, base, points, factors, None, replicates,
+                            seed_key=(stage,))
+        groups = {**{n: "fixed" for n in base}, **{n: stage for n in factors}}
+        check_table(table, self.test.parameters(), groups)
+        result = execute_table(self.test, table, self.case_dir / stage, self.settings,
+                               workers=self.workers, scheduler=self.scheduler,
+                               progress=self.progress, label=f"{self.case_dir.name}/{stage}",
+                               runs_dir=self.case_dir / "runs")
+        self.runs.append(result)
+        if not result.missing.empty:
+            first = result.missing.iloc[0]
+            raise RicecalError(
+                f"{result.out_dir / 'ledger.csv'}: {len(result.missing)} of {len(table)} "
+                f"{stage} runs failed; finished runs are kept (run {first['run']}: "
+                f"{first['status']}: {first['message']} [{first['run_dir']}])")
+        return result.ledger
+
+
+def _ranges(factors: Mapping[str, FactorSpec]) -> dict[str, tuple[float, float]]:
+    return {name: (float(f.low), float(f.high)) for name, f in factors.items()}
+
+
+@dataclass
+class ScreenResult:
+    """The screen's effects table and the factors it keeps."""
+
+    effects: pd.DataFrame
+    chosen: list[str]
+    ranges: dict[str, tuple[float, float]]
+    mean_response: float
+
+
+def run_screen(ctx: StageContext, stage: ScreenStage) -> ScreenResult:
+    """Plackett-Burman screen; keep the significant factors (at most ``max_factors``, at least
+    the strongest one), ranked by |t|."""
+    ranges = _ranges(stage.factors)
+    design = doe.plackett_burman(ranges, seed=stage.design.seed, dummies=stage.design.dummies,
+                                 runs=stage.design.runs, center=stage.design.center)
+    points = design.rename(columns={n: f"{n}_coded" for n in ranges})
+    points = points.rename(columns={f"{n}{NATURAL_SUFFIX}": n for n in ranges})
+    ledger = ctx.execute("screen", points, list(ranges), stage.replicates)
+    dummies = [c for c in design.columns if c.startswith("dummy")]
+    data = ledger.merge(design[["run_order", *dummies]].rename(columns={"run_order": "point"}),
+                        on="point")
+    effects = doe.pb_screen(_coded_frame(data, ranges), ctx.response, list(ranges), dummies,
+                            alpha=stage.alpha)
+    significant = effects[effects["significant"]]["factor"].tolist()
+    chosen = (significant or effects["factor"].tolist()[:1])[: stage.max_factors]
+    stage_dir = ctx.case_dir / "screen"
+    write_csv_atomic(stage_dir / "effects.csv", effects)
+    return ScreenResult(effects, chosen, {n: ranges[n] for n in chosen},
+                        float(data[ctx.response].mean()))
+
+
+def _coded_frame(data: pd.DataFrame, ranges: Mapping[str, tuple[float, float]]) -> pd.DataFrame:
+    """The ledger with each factor column holding its coded value (as pb_screen expects)."""
+    frame = data.drop(columns=list(ranges))
+    return frame.rename(columns={f"{n}_coded": n for n in ranges})
+
+
+@dataclass
+class AscentResult:
+    """The evaluated path and its best step."""
+
+    path: pd.DataFrame
+    best: dict[str, float]
+    best_response: float
+    delta: dict[str, float]
+
+
+def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> AscentResult:
+    """Walk from the screen centre along the steepest path toward the target; keep the step
+    whose response is closest to it (stop rule of :func:`ricecal.doe.ascent_stop`)."""
+    coefs = dict(zip(screen.effects["factor"], screen.effects["coef"], strict=True))
+    maximize = screen.mean_response < ctx.target
+    limits = {n: (float(f.low), float(f.high)) for n, f in stage.limits.items()}
+    path = doe.steepest_ascent({n: coefs[n] for n in screen.chosen}, screen.ranges,
+                               base_step=stage.base_step, n_steps=stage.steps, maximize=maximize,
+                               limits=limits or None)
+    points = path.rename(columns={n: f"{n}_coded" for n in screen.chosen})
+    points = points.rename(columns={f"{n}{NATURAL_SUFFIX}": n for n in screen.chosen})
+    points["point_type"] = [f"step{s}" for s in path["step"]]
+    ledger = ctx.execute("ascent", points, screen.chosen, stage.replicates)
+    by_step = ledger.groupby("point")[ctx.response].mean().sort_index()
+    index = doe.ascent_stop(by_step.to_numpy(), maximize=maximize, target=ctx.target)
+    best = {n: float(points.iloc[index][n]) for n in screen.chosen}
+    path = path.assign(response=by_step.to_numpy())
+    write_csv_atomic(ctx.case_dir / "ascent" / "path.csv", path)
+    return AscentResult(path, best, float(by_step.iloc[index]), path.attrs["delta_natural"])
+
+
+def surface_ranges(stage: SurfaceStage, screen: ScreenResult | None,
+                   ascent: AscentResult | None,
+                   limits: Mapping[str, FactorSpec]) -> dict[str, tuple[float, float]]:
+    """Coded +-1 ranges of the surface design: given, or one ascent step around the best step
+    (at least a tenth of the screen's half-range), kept so the axial points stay in ``limits``."""
+    if stage.factors is not None:
+        return _ranges(stage.factors)
+    assert screen is not None
+    if ascent is None:
+        return screen.ranges
+    alpha = doe.ccd_alpha(len(screen.chosen), stage.design.alpha, stage.design.center) \
+        if stage.design.type == "ccd" else 1.0
+    out = {}
+    for name in screen.chosen:
+        lo, hi = screen.ranges[name]
+        half = max(abs(ascent.delta[name]), 0.1 * (hi - lo) / 2)
+        centre = ascent.best[name]
+        if name in limits:
+            low, high = float(limits[name].low), float(limits[name].high)
+            half = min(half, (high - low) / (2 * alpha))
+            centre = min(max(centre, low + alpha * half), high - alpha * half)
+        out[name] = (centre - half, centre + half)
+    return out
+
+
+@dataclass
+class SurfaceResult:
+    """Full and reduced fits and the solution for the target."""
+
+    ranges: dict[str, tuple[float, float]]
+    full: rsm.FitResult
+    reduced: rsm.FitResult
+    solution: rsm.Solution
+    data: pd.DataFrame
+
+
+def run_surface(ctx: StageContext, stage: SurfaceStage,
+                ranges: dict[str, tuple[float, float]]) -> SurfaceResult:
+    """Response-surface design, quadratic fit with ANOVA, reduction, and the solve."""
+    factors = {n: FactorSpec(low=lo, high=hi) for n, (lo, hi) in ranges.items()}
+    points = design_points(stage.design, factors)
+    ledger = ctx.execute("surface", points, list(ranges))
+    data = ledger.rename(columns={n: f"{n}{NATURAL_SUFFIX}" for n in ranges})
+    data = data.rename(columns={f"{n}_coded": n for n in ranges})
+    full = rsm.fit(data, ctx.response, list(ranges), model=stage.model, ranges=ranges)
+    reduced = full if stage.reduce == "none" else rsm.reduce(full, alpha=stage.alpha,
+                                                             method=stage.reduce)
+    reference = None
+    if stage.reference:
+        reference = {n: float(stage.reference[n]) for n in ranges if n in stage.reference}
+    solution = rsm.solve(reduced, ctx.target, pick=stage.pick, reference=reference)
+    folder = ctx.case_dir / "surface"
+    write_text_atomic(folder / "anova.txt", anova_text(full, f"{ctx.response}: full model")
+                      + "\n\n" + anova_text(reduced, f"{ctx.response}: reduced model") + "\n")
+    write_json_atomic(folder / "fit.json", {"full": full.to_dict(), "reduced": reduced.to_dict(),
+                                            "solution": solution.to_dict()})
+    write_csv_atomic(folder / "data.csv", data)
+    plots.all_plots(reduced, folder)
+    if len(ranges) >= 2:
+        plots.solution_plot(reduced, solution, folder / "solution.png")
+    return SurfaceResult(ranges, full, reduced, solution, data)
+
+
+@dataclass
+class VerifyResult:
+    """Responses at the calibrated point."""
+
+    point: dict[str, float]
+    responses: list[float]
+    run_dirs: list[str]
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.responses))
+
+
+def run_verify(ctx: StageContext, stage: VerifyStage, point: Mapping[str, float]) -> VerifyResult:
+    """Fresh realisations at the solution."""
+    points = pd.DataFrame([{**point, "point_type": "verify"}])
+    ledger = ctx.execute("verify", points, list(point), stage.replicates)
+    return VerifyResult(dict(point), ledger[ctx.response].astype(float).tolist(),
+                        ledger["run_dir"].tolist())
+
+
+def run_sweeps(ctx: StageContext, stage: SweepStage) -> pd.DataFrame:
+    """One factor at a time, the others at their base values."""
+    tables = []
+    for name, values in stage.values.items():
+        points = pd.DataFrame({name: [float(v) for v in values], "point_type": f"sweep_{name}"})
+        ledger = ctx.execute(f"sweep_{name}", points, [name])
+        tables.append(pd.DataFrame({"factor": name, "value": ledger[name],
+                                    ctx.response: ledger[ctx.response]}))
+    table = pd.concat(tables, ignore_index=True)
+    write_csv_atomic(ctx.case_dir / "sweeps.csv", table)
+    return table

@@ -1,0 +1,56 @@
+"""``ricecal calibrate CHAIN.yaml``: the whole calibration chain with real LIGGGHTS runs."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from ricecal.errors import RicecalError
+
+NAME = "calibrate"
+HELP = "run a calibration chain (screen, ascent, surface, solve, verify) from a spec YAML"
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("spec", type=Path, help="chain spec YAML (e.g. experiments/friction.yaml)")
+    parser.add_argument("--quick", action="store_true",
+                        help="the spec's quick preset (fewer seeds, shorter settling)")
+    parser.add_argument("--workers", type=int, default=None, help="local workers (default: all "
+                        "cores)")
+    parser.add_argument("--scheduler", default=None, help="Dask scheduler address")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output folder (default: spec 'output', else results/<name>)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+
+
+def run(args: argparse.Namespace) -> int:
+    from ricecal.chain import calibrate, load_chain
+
+    if args.workers is not None and args.workers < 1:
+        raise RicecalError(f"--workers: expected at least 1, got {args.workers}")
+    spec = load_chain(args.spec)
+    out = args.out or Path(spec.output or f"results/{spec.name}")
+    if args.quick:
+        out = out.parent / f"{out.name}-quick" if args.out is None else out
+    try:
+        records = calibrate(spec, out, quick=args.quick, workers=args.workers,
+                            scheduler=args.scheduler, progress=not args.no_progress)
+    except RicecalError as error:
+        message = str(error)
+        if not message.startswith(str(out.resolve())) and not message.startswith(str(out)):
+            message = f"{args.spec}: {message}"
+        raise RicecalError(message) from None
+    for record in records:
+        verification = record["verification"]
+        print(json.dumps({
+            "case": record["case"],
+            spec.target_key: record[spec.target_key],
+            "calibrated": record["calibrated"],
+            "verification": {spec.response: verification[spec.response],
+                             "rel_error": verification["rel_error"]},
+            "runs": record["runs"],
+            "wall_min": round(record["wall_s"] / 60, 2),
+        }))
+    print(f"results in {out}")
+    return 0
