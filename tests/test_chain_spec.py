@@ -1,0 +1,72 @@
+"""Chain specs: validation errors and the surface-range rule, checked by hand."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ricecal.chain.spec import AscentStage, SurfaceStage, load_chain
+from ricecal.chain.stages import AscentResult, ScreenResult, surface_ranges
+from ricecal.errors import RicecalError
+from ricecal.spec import FactorSpec
+
+MINIMAL = """name: c
+test: stacking
+response: angle_deg
+target: 41.41
+surface:
+  factors: {mu_seed_seed: {low: 0.46, high: 0.66}, rr_seed_seed: {low: 0.049, high: 0.091}}
+"""
+
+
+def _load(tmp_path: Path, text: str):
+    path = tmp_path / "chain.yaml"
+    path.write_text(text)
+    return load_chain(path), path
+
+
+def test_minimal_chain_is_valid(tmp_path: Path) -> None:
+    spec, _ = _load(tmp_path, MINIMAL)
+    assert spec.case_list()[0][0] == "c"
+    assert spec.case_list()[0][1].target == 41.41
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (("target: 41.41\n", ""), "(top level): give either 'target' or 'cases' (each with its own target)"),
+    (("surface:\n", "ascent: {steps: 3}\nsurface:\n"),
+     "(top level): 'ascent' needs a 'screen' to give it a direction"),
+    (("target: 41.41", "target: forty"), "target: expected a number, got 'forty'"),
+    (("low: 0.46, high: 0.66", "low: 0.66, high: 0.46"),
+     "surface.factors.mu_seed_seed: low (0.66) must be below high (0.46)"),
+])
+def test_bad_chain_names_the_field(tmp_path: Path, change: tuple[str, str], message: str) -> None:
+    with pytest.raises(RicecalError) as caught:
+        _load(tmp_path, MINIMAL.replace(*change))
+    assert str(caught.value) == f"{tmp_path / 'chain.yaml'}: {message}"
+
+
+def test_surface_ranges_follow_the_ascent_and_respect_limits() -> None:
+    screen = ScreenResult(pd.DataFrame(), ["a", "b"], {"a": (0.4, 0.6), "b": (0.0, 0.1)}, 30.0)
+    ascent = AscentResult(pd.DataFrame(), {"a": 0.9, "b": 0.05}, 40.0, {"a": 0.05, "b": 0.001})
+    stage = SurfaceStage(design={"type": "ccd", "center": 3, "alpha": "rotatable"})
+    limits = {"a": FactorSpec(low=0.1, high=0.95)}
+    ranges = surface_ranges(stage, screen, ascent, limits)
+    alpha = 2 ** 0.5  # rotatable CCD, 2 factors
+    # a: half = one step (0.05); the axial point 0.9 + alpha*0.05 = 0.9707 > 0.95, so the centre
+    # moves down to 0.95 - alpha*0.05.
+    centre_a = 0.95 - alpha * 0.05
+    assert ranges["a"] == pytest.approx((centre_a - 0.05, centre_a + 0.05))
+    # b: one step (0.001) is below a tenth of the screen half-range (0.005), which is used.
+    assert ranges["b"] == pytest.approx((0.045, 0.055))
+
+
+def test_given_surface_ranges_win() -> None:
+    stage = SurfaceStage(factors={"a": {"low": 1, "high": 2}})
+    assert surface_ranges(stage, None, None, {}) == {"a": (1.0, 2.0)}
+
+
+def test_ascent_limits_validated() -> None:
+    with pytest.raises(ValueError, match="must be below"):
+        AscentStage(limits={"a": {"low": 2, "high": 1}})
