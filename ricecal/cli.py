@@ -37,6 +37,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RicecalError as error:
         print(f"ricecal: error: {error}", file=sys.stderr)
         return EXIT_USER_ERROR
+    except BrokenPipeError:  # output piped into `head` and closed early
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print("ricecal: interrupted; finished runs are kept", file=sys.stderr)
         return 130

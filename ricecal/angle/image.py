@@ -1,0 +1,140 @@
+"""Angle of repose from a front-view image of a pile, as the paper does it.
+
+Steps: grayscale -> Gaussian blur -> binarise (Otsu, or a given threshold) with automatic
+polarity (the class filling the top rows is background) -> morphological opening then
+closing -> the largest connected component (the pile; loose grains past the toe and specks are
+dropped) -> the topmost pile pixel of every column (the free-surface boundary) ->
+:func:`ricecal.angle.fit.fit_profile` (falling side, middle height band, trimmed line fit).
+Heights are pixels above the bottom row; pixels are assumed square.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import cv2
+import numpy as np
+
+from ricecal.angle.fit import DEFAULT_BAND, DEFAULT_TRIM, fit_profile
+from ricecal.angle.result import AngleResult
+from ricecal.errors import RicecalError
+
+Polarity = Literal["auto", "dark", "light"]
+ImageInput = str | Path | np.ndarray
+
+
+def load_gray(image: ImageInput, source: str | None = None) -> tuple[np.ndarray, str]:
+    """An 8-bit grayscale array from a file path or an array (gray, BGR or BGRA)."""
+    if isinstance(image, (str, Path)):
+        path = Path(image)
+        source = source or str(path)
+        if not path.is_file():
+            raise RicecalError(f"{path}: no such image file")
+        try:
+            data = np.fromfile(path, dtype=np.uint8)
+        except OSError as error:
+            raise RicecalError(f"{path}: cannot read image ({error.strerror})") from None
+        array = cv2.imdecode(data, cv2.IMREAD_GRAYSCALE) if data.size else None
+        if array is None:
+            raise RicecalError(f"{path}: not a readable image (corrupt or unknown format)")
+        return array, source
+    source = source or "image"
+    array = np.asarray(image)
+    if array.ndim == 3 and array.shape[2] in (3, 4):
+        code = cv2.COLOR_BGR2GRAY if array.shape[2] == 3 else cv2.COLOR_BGRA2GRAY
+        array = cv2.cvtColor(np.ascontiguousarray(array), code)
+    if array.ndim != 2 or min(array.shape) < 16:
+        raise RicecalError(f"{source}: need a 2-D image of at least 16x16 pixels")
+    if array.dtype != np.uint8:
+        array = cv2.normalize(array.astype(np.float64), None, 0, 255, cv2.NORM_MINMAX)
+        array = array.astype(np.uint8)
+    return array, source
+
+
+def _odd(n: float) -> int:
+    k = max(3, int(round(n)))
+    return k if k % 2 else k + 1
+
+
+def binarise(
+    gray: np.ndarray,
+    *,
+    threshold: float | None = None,
+    polarity: Polarity = "auto",
+    kernel: int | None = None,
+) -> np.ndarray:
+    """Boolean pile mask (before component selection): True where the pile is."""
+    blur = cv2.GaussianBlur(gray, (5, 5), 0)
+    if threshold is None:
+        level, _ = cv2.threshold(blur, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    else:
+        level = float(threshold)
+    light = blur > level
+    if polarity == "auto":
+        top = light[: max(1, gray.shape[0] // 20)]
+        polarity = "dark" if top.mean() >= 0.5 else "light"
+    elif polarity not in ("dark", "light"):
+        raise RicecalError(f"polarity: must be auto, dark or light, got {polarity!r}")
+    mask = (~light if polarity == "dark" else light).astype(np.uint8)
+    k = kernel or _odd(min(gray.shape) / 150)
+    disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
+    mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, disc)
+    mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, disc)
+    return mask.astype(bool)
+
+
+def largest_component(mask: np.ndarray) -> np.ndarray:
+    """The largest 8-connected component of a boolean mask."""
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), 8)
+    if count < 2:
+        return np.zeros_like(mask, dtype=bool)
+    biggest = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    return labels == biggest
+
+
+def top_boundary(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Column indices and the row of the topmost True pixel in each column that has one."""
+    has = mask.any(axis=0)
+    cols = np.flatnonzero(has)
+    rows = np.argmax(mask[:, cols], axis=0)
+    return cols, rows
+
+
+def measure_image(
+    image: ImageInput,
+    *,
+    threshold: float | None = None,
+    polarity: Polarity = "auto",
+    roi: tuple[int, int, int, int] | None = None,
+    band: tuple[float, float] = DEFAULT_BAND,
+    trim: float = DEFAULT_TRIM,
+    kernel: int | None = None,
+    source: str | None = None,
+) -> AngleResult:
+    """Angle of repose of the pile in ``image`` (a path or an array).
+
+    ``threshold`` (0-255) replaces Otsu's; ``polarity`` says whether the pile is darker or
+    lighter than the background (``auto``: the class filling the top rows is background);
+    ``roi`` = ``(x0, y0, x1, y1)`` crops to the pile first (fit coordinates stay those of the
+    full image); ``kernel`` is the clean-up disc size in pixels (default ~1/150 of the image).
+    """
+    gray, source = load_gray(image, source)
+    full_height, full_width = gray.shape
+    x0 = y0 = 0
+    if roi is not None:
+        x0, y0, x1, y1 = (int(v) for v in roi)
+        if not (0 <= x0 < x1 <= full_width and 0 <= y0 < y1 <= full_height):
+            raise RicecalError(f"roi: {roi} is not inside the {full_width}x{full_height} image")
+        gray = gray[y0:y1, x0:x1]
+    pile = largest_component(binarise(gray, threshold=threshold, polarity=polarity, kernel=kernel))
+    if pile.sum() == 0:
+        raise RicecalError(f"{source}: no pile found after binarisation")
+    cols, rows = top_boundary(pile)
+    s = cols + x0
+    h = (full_height - 1) - (rows + y0)
+    result = fit_profile(s, h, band=band, trim=trim, units="px", method="image", source=source)
+    result.extra.update(
+        {"image_size": [int(full_width), int(full_height)], "pile_pixels": int(pile.sum())}
+    )
+    return result
