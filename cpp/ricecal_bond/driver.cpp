@@ -1,0 +1,193 @@
+// LIGGGHTS glue: the deck runs unchanged through Input::file(); every "run" command first
+// attaches the bond callback to the deck's fix external pf/callback.
+#include "driver.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "errors.h"
+#include "fix.h"
+#include "fix_external.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+namespace ricecal {
+
+namespace {
+
+typedef void (*Creator)(LAMMPS_NS::LAMMPS *, int, char **);
+
+// Reaches Input's protected command table (the documented registry of named commands).
+struct InputAccess : LAMMPS_NS::Input {
+  static std::map<std::string, Creator> *commands(LAMMPS_NS::Input *in) {
+    return in->*(&InputAccess::command_map);
+  }
+};
+
+Driver *g_driver = nullptr;
+Creator g_run = nullptr;
+
+void hooked_run(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  g_driver->before_run();
+  g_run(lmp, narg, arg);
+  g_driver->after_run();
+}
+
+std::string deck_var(LAMMPS_NS::LAMMPS *lmp, const char *name) {
+  std::vector<char> buf(name, name + std::strlen(name) + 1);
+  char *v = lmp->input->variable->retrieve(buf.data());
+  return v ? std::string(v) : std::string();
+}
+
+std::ofstream open_out(const std::string &path) {
+  std::ofstream out(path.c_str(), std::ios::out | std::ios::trunc);
+  if (!out) throw BondError(path + ": cannot open for writing");
+  out << std::setprecision(10);
+  return out;
+}
+
+}  // namespace
+
+void Driver::install_run_hook() {
+  std::map<std::string, Creator> *cmds = InputAccess::commands(lmp_->input);
+  auto it = cmds->find("run");
+  if (it == cmds->end()) throw BondError("ricecal-bond: this LIGGGHTS has no run command");
+  g_driver = this;
+  g_run = it->second;
+  it->second = &hooked_run;
+}
+
+void Driver::resolve_options() {
+  if (opt_.bonds.empty()) opt_.bonds = deck_var(lmp_, "ricecal_bonds");
+  if (opt_.breaks.empty()) opt_.breaks = deck_var(lmp_, "ricecal_breaks");
+  if (opt_.state.empty()) opt_.state = deck_var(lmp_, "ricecal_bondstate");
+  if (opt_.forces.empty()) opt_.forces = deck_var(lmp_, "ricecal_bondforces");
+  if (opt_.fixid.empty()) opt_.fixid = deck_var(lmp_, "ricecal_bondfix");
+  if (opt_.state_every == 0) {
+    const std::string s = deck_var(lmp_, "ricecal_bondstate_every");
+    if (!s.empty()) {
+      char *end = nullptr;
+      errno = 0;
+      const long v = std::strtol(s.c_str(), &end, 10);
+      if (*end != '\0' || errno == ERANGE || v < 1)
+        throw BondError("variable ricecal_bondstate_every: not a positive integer: '" + s + "'");
+      opt_.state_every = v;
+    }
+  }
+  if (opt_.state_every == 0) opt_.state_every = 100;
+  if (opt_.breaks.empty()) opt_.breaks = "bond_breaks.csv";
+}
+
+void Driver::before_run() {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  if (!started_) {
+    resolve_options();
+    if (lmp_->comm->nprocs != 1) throw BondError("ricecal-bond: runs on one MPI process only");
+    if (!atom->radius || !atom->omega || !atom->torque || !atom->rmass)
+      throw BondError("ricecal-bond: the atom style must be granular/sphere (radius, omega)");
+    if (atom->map_style == 0)
+      throw BondError("ricecal-bond: the deck must set 'atom_modify map array' before the box");
+    if (!opt_.bonds.empty()) {
+      file_ = read_bond_file(opt_.bonds);
+      for (const BondDecl &d : file_.bonds) model_.add_declared(d, file_.path, atom);
+    }
+    formed_.assign(file_.forms.size(), false);
+    breaks_out_ = open_out(opt_.breaks);
+    breaks_out_ << "step,time,id1,id2,type,sigma,tau,mode\n";
+    breaks_out_.flush();
+    if (!opt_.state.empty()) {
+      state_out_ = open_out(opt_.state);
+      state_out_ << "step,time,nbonds,nbroken,energy,fn_sum,ft_sum,mn_sum,mt_sum,"
+                    "sigma_max,tau_max\n";
+    }
+    last_step_ = static_cast<long>(lmp_->update->ntimestep);
+    started_ = true;
+  }
+  // (re)attach to the fix external named by -bondfix, or to the first one of the deck
+  LAMMPS_NS::Modify *modify = lmp_->modify;
+  LAMMPS_NS::Fix *found = nullptr;
+  for (int k = 0; k < modify->nfix && !found; ++k) {
+    LAMMPS_NS::Fix *f = modify->fix[k];
+    if (std::strcmp(f->style, "external") != 0) continue;
+    if (opt_.fixid.empty() || opt_.fixid == f->id) found = f;
+  }
+  if (!found) {
+    if (!opt_.fixid.empty())
+      throw BondError("ricecal-bond: the deck has no fix external with id '" + opt_.fixid + "'");
+    throw BondError("ricecal-bond: the deck declares no 'fix ID all external pf/callback 1 1'");
+  }
+  if (found->igroup != 0)
+    throw BondError(std::string("ricecal-bond: fix ") + found->id + " must use group all");
+  fix_ = static_cast<LAMMPS_NS::FixExternal *>(found);
+  fix_->set_callback(&Driver::callback, this);
+}
+
+void Driver::after_run() {
+  if (breaks_out_) breaks_out_.flush();
+  if (state_out_.is_open()) state_out_.flush();
+  write_forces();
+}
+
+void Driver::finish() {
+  if (breaks_out_.is_open()) breaks_out_.close();
+  if (state_out_.is_open()) state_out_.close();
+}
+
+void Driver::callback(void *self, LAMMPS_NS::bigint step, int, int *, double **, double **fext) {
+  static_cast<Driver *>(self)->on_force(static_cast<long>(step), fext);
+}
+
+void Driver::on_force(long step, double **fext) {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  LAMMPS_NS::Update *update = lmp_->update;
+  const bool integrate = step > last_step_;  // setup() calls this too: apply, don't integrate
+  if (integrate) last_step_ = step;
+  for (size_t k = 0; k < file_.forms.size(); ++k) {
+    const FormRule &r = file_.forms[k];
+    if (formed_[k] || step < r.step) continue;
+    model_.form(r, file_.types.at(r.type), file_.path, atom, lmp_->modify);
+    formed_[k] = true;
+  }
+  const double time = update->atime + (step - update->atimestep) * update->dt;
+  pending_.clear();
+  model_.apply(atom, fext, update->dt, integrate, step, time, pending_);
+  for (const BreakEvent &e : pending_)
+    breaks_out_ << e.step << "," << e.time << "," << e.id1 << "," << e.id2 << "," << e.type << ","
+                << e.sigma << "," << e.tau << "," << e.mode << "\n";
+  const bool want_state = state_out_.is_open() && step % opt_.state_every == 0 &&
+                          step != last_state_step_;
+  if (want_state) write_state(step, time);
+}
+
+void Driver::write_state(long step, double time) {
+  const BondTotals t = model_.totals();
+  fix_->set_energy(t.energy);
+  state_out_ << step << "," << time << "," << t.nbonds << "," << t.nbroken << "," << t.energy << ","
+             << t.fn_sum << "," << t.ft_sum << "," << t.mn_sum << "," << t.mt_sum << ","
+             << t.sigma_max << "," << t.tau_max << "\n";
+  last_state_step_ = step;
+}
+
+void Driver::write_forces() {
+  if (opt_.forces.empty()) return;
+  model_.totals();  // refreshes sigma and tau of the intact bonds
+  std::ofstream out = open_out(opt_.forces);
+  out << "id1,id2,type,active,radius,fn,ftx,fty,ftz,mn,mtx,mty,mtz,sigma,tau\n";
+  for (const Bond &b : model_.bonds()) {
+    out << b.id1 << "," << b.id2 << "," << b.type << "," << (b.active ? 1 : 0) << "," << b.rb << ","
+        << b.Fn << "," << b.Ft.x << "," << b.Ft.y << "," << b.Ft.z << "," << b.Mn << "," << b.Mt.x
+        << "," << b.Mt.y << "," << b.Mt.z << "," << b.sigma << "," << b.tau << "\n";
+  }
+}
+
+}  // namespace ricecal
