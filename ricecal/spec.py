@@ -25,7 +25,7 @@ from pydantic import (
 
 from ricecal.errors import RicecalError
 
-NAME_PATTERN = r"^[a-z][a-z0-9_]{0,63}$"
+NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_]{0,63}$"
 WORD_PATTERN = r"^[A-Za-z0-9_.+-]{1,64}$"
 FILE_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}$"
 
@@ -183,7 +183,7 @@ def _describe(error: dict, alternatives: list[str]) -> str:
         return f"expected a number, got {shown}"
     pattern = error.get("ctx", {}).get("pattern")
     if len(alternatives) == 1 and pattern == NAME_PATTERN:
-        return f"expected a lower-case name (a-z, 0-9, _), got {shown}"
+        return f"expected a name (letters, digits, _; starting with a letter), got {shown}"
     if len(alternatives) == 1 and pattern == FILE_PATTERN:
         return f"expected a plain file name in the run folder, got {shown}"
     if len(alternatives) > 1 or kind == "string_pattern_mismatch":
@@ -214,6 +214,21 @@ def parse_spec(data: object, source: str) -> CampaignSpec:
     return parse_model(CampaignSpec, data, source)
 
 
+class _Loader(yaml.SafeLoader):
+    """Safe YAML loader that reads ``1e8`` and ``2.5E-3`` as numbers (YAML 1.2), not text."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                    |[-+]?\.(?:inf|Inf|INF)
+                    |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."),
+)
+
+
 def read_yaml(path: str | Path) -> object:
     """Load a YAML file; missing file or malformed YAML is a one-line error naming it."""
     path = Path(path)
@@ -224,7 +239,7 @@ def read_yaml(path: str | Path) -> object:
     except OSError as error:
         raise RicecalError(f"{path}: cannot read spec ({error.strerror})") from None
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""

@@ -24,7 +24,7 @@ def _spec(tmp_path: Path, text: str) -> Path:
         ("name: x\ntest: deck\n  bad: [1,\n", "malformed YAML at line 3, column 6: "),
         ("- just\n- a list\n", "expected a mapping of fields at the top level"),
         (GOOD.replace("name: fall", "name: Fall Test"),
-         "name: expected a lower-case name (a-z, 0-9, _), got 'Fall Test'"),
+         "name: expected a name (letters, digits, _; starting with a letter), got 'Fall Test'"),
         (GOOD.replace("friction: {low: 0.2, high: 0.8}", "friction: {low: 0.8, high: 0.2}"),
          "factors.friction: low (0.8) must be below high (0.2)"),
         (GOOD.replace("friction: {low: 0.2, high: 0.8}", "friction: {low: abc, high: 0.8}"),

@@ -5,12 +5,15 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+import pandas as pd
+
 from ricecal.atomic import write_json_atomic
 from ricecal.chain.report import write_report
 from ricecal.chain.spec import CaseSpec, ChainSpec
 from ricecal.chain.stages import (
     StageContext,
     run_ascent,
+    run_refine,
     run_screen,
     run_surface,
     run_sweeps,
@@ -38,13 +41,39 @@ def _check_names(spec: ChainSpec, test: PhysicalTest) -> None:
                                    f"(known: {', '.join(sorted(known))})")
 
 
+def case_target(case: CaseSpec, spec_dir: Path) -> tuple[float, str]:
+    """The target value of a case and where it comes from (given, or the mean of measured data)."""
+    if case.measured is None:
+        return float(case.target), case.target_source or "given"
+    path = (spec_dir / case.measured.file).resolve()
+    try:
+        table = pd.read_csv(path)
+    except FileNotFoundError:
+        raise RicecalError(f"measured.file: {path}: file not found") from None
+    except (OSError, ValueError, pd.errors.ParserError) as error:
+        raise RicecalError(f"measured.file: {path}: unreadable CSV ({error})") from None
+    column = case.measured.column
+    for name, value in case.measured.where.items():
+        if name not in table:
+            raise RicecalError(f"measured.where.{name}: {path} has no column {name!r}")
+        table = table[table[name].astype(str) == str(value)]
+    if column not in table:
+        raise RicecalError(f"measured.column: {path} has no column {column!r}")
+    values = pd.to_numeric(table[column], errors="coerce").dropna()
+    if values.empty:
+        raise RicecalError(f"measured: {path}: no numeric {column!r} values in the rows kept")
+    source = (f"mean of {len(values)} measured values in {path.name} (sd {values.std(ddof=1):.4g})"
+              if len(values) > 1 else f"measured value in {path.name}")
+    return float(values.mean()), case.target_source or source
+
+
 def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTest,
-                   case_dir: Path, *, quick: bool, workers: int | None, scheduler: str | None,
-                   progress: bool) -> dict:
+                   case_dir: Path, target: float, target_source: str, *, quick: bool,
+                   workers: int | None, scheduler: str | None, progress: bool) -> dict:
     """All stages of one case; returns its calibration record (also written to disk)."""
     start = time.perf_counter()
     base = {**spec.fixed, **case.fixed, **(spec.quick if quick else {})}
-    ctx = StageContext(test, base, case_dir, spec.run, spec.response, float(case.target),
+    ctx = StageContext(test, base, case_dir, spec.run, spec.response, target,
                        workers, scheduler, progress)
     sweeps = run_sweeps(ctx, spec.sweeps) if spec.sweeps else None
     screen = run_screen(ctx, spec.screen) if spec.screen else None
@@ -54,8 +83,11 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     surface = run_surface(ctx, spec.surface, ranges)
     point = dict(zip(surface.solution.factors, surface.solution.point_natural.tolist(),
                      strict=True))
+    refine = run_refine(ctx, spec.refine, surface) if spec.refine else None
+    if refine is not None:
+        point = refine.point
     verify = run_verify(ctx, spec.verify, point)
-    rel_error = abs(verify.mean - case.target) / abs(case.target)
+    rel_error = abs(verify.mean - target) / abs(target)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
         artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir)]
@@ -64,8 +96,8 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         "case": name,
         "test": spec.test,
         "response": spec.response,
-        spec.target_key: float(case.target),
-        "target_source": case.target_source or spec.target_source,
+        spec.target_key: target,
+        "target_source": target_source,
         "calibrated": {**{k: v for k, v in base.items() if k in point}, **point},
         "fixed": base,
         "verification": {spec.response: verify.mean, "replicates": verify.responses,
@@ -83,7 +115,9 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
             "path": ascent.path.to_dict("records"),
         },
         "sweeps": None if sweeps is None else sweeps.to_dict("records"),
-        "paper": spec.paper,
+        "refine": None if refine is None else {"factor": refine.factor,
+                                                "history": refine.history},
+        "paper": {**spec.paper, **case.paper},
         "runs": len(run_dirs),
         "executed": sum(r.executed for r in ctx.runs),
         "run_dirs": run_dirs,
@@ -97,7 +131,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     return record
 
 
-def calibrate(spec: ChainSpec, out_dir: Path, *, quick: bool = False,
+def calibrate(spec: ChainSpec, out_dir: Path, spec_dir: Path, *, quick: bool = False,
               workers: int | None = None, scheduler: str | None = None,
               progress: bool = True) -> list[dict]:
     """Every case of the chain; a single-target chain writes straight into ``out_dir``."""
@@ -105,9 +139,12 @@ def calibrate(spec: ChainSpec, out_dir: Path, *, quick: bool = False,
     _check_names(spec, test)
     cases = spec.case_list()
     records = []
-    for name, case in cases:
+    targets = [case_target(case, spec_dir) for _, case in cases]
+    for (name, case), (target, source) in zip(cases, targets, strict=True):
         case_dir = out_dir if not spec.cases else out_dir / name
-        records.append(calibrate_case(spec, name, case, test, case_dir, quick=quick,
+        source = source if source != "given" else (spec.target_source or "given")
+        records.append(calibrate_case(spec, name, case, test, case_dir, target, source,
+                                      quick=quick,
                                       workers=workers or spec.run.workers, scheduler=scheduler,
                                       progress=progress))
     return records

@@ -44,8 +44,8 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
     ]
     calibrated = pd.DataFrame({"parameter": list(record["calibrated"]),
                                "calibrated": list(record["calibrated"].values())})
-    if spec.paper:
-        calibrated["paper"] = [spec.paper.get(n, "") for n in calibrated["parameter"]]
+    if record["paper"]:
+        calibrated["paper"] = [record["paper"].get(n, "") for n in calibrated["parameter"]]
     lines += [_table(calibrated), ""]
     ok = "within" if verification["within_tolerance"] else "NOT within"
     lines += [
@@ -69,6 +69,11 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
         lines += ["## Steepest ascent", "", _table(path), "",
                   f"Best step: {record['ascent']['best']} with {response} = "
                   f"{record['ascent']['best_response']:.4g}.", ""]
+    if record.get("refine"):
+        lines += ["## Refinement with real runs", "",
+                  f"The surface's solution was checked with the simulator and corrected by secant "
+                  f"steps along {record['refine']['factor']}:", "",
+                  _table(pd.DataFrame(record["refine"]["history"])), ""]
     lines += ["## Response surface", "",
               f"Ranges (coded -1..+1): {record['surface_ranges']}.", "", "```",
               (case_dir / "surface" / "anova.txt").read_text().rstrip(), "```", ""]

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, StringConstraints, model_validator
 
 from ricecal.spec import (
     DesignSpec,
@@ -73,6 +73,15 @@ class SweepStage(_Model):
     values: dict[Name, list[Number]]
 
 
+class RefineStage(_Model):
+    """Correct the surface's solution with real runs: secant steps along one factor."""
+
+    factor: Name | None = None
+    max_runs: Annotated[int, Field(ge=1, le=10)] = 4
+    tolerance: Annotated[float, Field(gt=0, lt=1)] = 0.01
+    replicates: Annotated[int, Field(ge=1, le=10)] = 1
+
+
 class VerifyStage(_Model):
     """Runs at the solution with fresh random seeds."""
 
@@ -80,12 +89,28 @@ class VerifyStage(_Model):
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 0.02
 
 
+class MeasuredSpec(_Model):
+    """Measured data (CSV): the target is the mean of ``column`` over the rows kept."""
+
+    file: Annotated[str, StringConstraints(pattern=r"^[A-Za-z0-9_./-]{1,255}$")]
+    column: Name
+    where: dict[Name, Value] = {}
+
+
 class CaseSpec(_Model):
     """One calibration target (e.g. one seed state) with its own fixed values."""
 
-    target: Number
+    target: Number | None = None
+    measured: MeasuredSpec | None = None
     fixed: dict[Name, Value] = {}
     target_source: str = ""
+    paper: dict[Name, Number] = {}
+
+    @model_validator(mode="after")
+    def _one_target(self) -> CaseSpec:
+        if (self.target is None) == (self.measured is None):
+            raise ValueError("give either 'target' or 'measured'")
+        return self
 
 
 class ChainSpec(_Model):
@@ -96,6 +121,7 @@ class ChainSpec(_Model):
     response: Name
     target_key: Name = "target"
     target: Number | None = None
+    measured: MeasuredSpec | None = None
     target_source: str = ""
     cases: dict[Name, CaseSpec] = {}
     fixed: dict[Name, Value] = {}
@@ -106,13 +132,16 @@ class ChainSpec(_Model):
     screen: ScreenStage | None = None
     ascent: AscentStage | None = None
     surface: SurfaceStage
+    refine: RefineStage | None = None
     verify: VerifyStage = VerifyStage()
     paper: dict[Name, Number] = {}
 
     @model_validator(mode="after")
     def _targets(self) -> ChainSpec:
-        if (self.target is None) == (not self.cases):
-            raise ValueError("give either 'target' or 'cases' (each with its own target)")
+        single = self.target is not None or self.measured is not None
+        if single == bool(self.cases) or (self.target is not None and self.measured is not None):
+            raise ValueError("give either 'target', 'measured' or 'cases' (each with its own "
+                             "target)")
         if self.ascent is not None and self.screen is None:
             raise ValueError("'ascent' needs a 'screen' to give it a direction")
         if self.screen is None and self.surface.factors is None:
@@ -123,7 +152,8 @@ class ChainSpec(_Model):
         """The cases to calibrate; a single target is one case named after the chain."""
         if self.cases:
             return list(self.cases.items())
-        return [(self.name, CaseSpec(target=self.target, target_source=self.target_source))]
+        return [(self.name, CaseSpec(target=self.target, measured=self.measured,
+                                     target_source=self.target_source))]
 
 
 def load_chain(path: str | Path) -> ChainSpec:

@@ -17,7 +17,14 @@ import pandas as pd
 from ricecal import doe, rsm
 from ricecal.atomic import write_csv_atomic, write_json_atomic, write_text_atomic
 from ricecal.campaign import CampaignResult, execute_table
-from ricecal.chain.spec import AscentStage, ScreenStage, SurfaceStage, SweepStage, VerifyStage
+from ricecal.chain.spec import (
+    AscentStage,
+    RefineStage,
+    ScreenStage,
+    SurfaceStage,
+    SweepStage,
+    VerifyStage,
+)
 from ricecal.doe.coding import NATURAL_SUFFIX
 from ricecal.errors import RicecalError
 from ricecal.physical.base import PhysicalTest, Value
@@ -198,6 +205,92 @@ def run_surface(ctx: StageContext, stage: SurfaceStage,
     if len(ranges) >= 2:
         plots.solution_plot(reduced, solution, folder / "solution.png")
     return SurfaceResult(ranges, full, reduced, solution, data)
+
+
+@dataclass
+class RefineResult:
+    """The corrected point and every probe run on the way."""
+
+    factor: str
+    point: dict[str, float]
+    history: list[dict[str, float]]
+
+
+def _slope(fit: rsm.FitResult, point: Mapping[str, float], factor: str) -> float:
+    """d(prediction)/d(factor) at ``point`` in natural units, by central difference."""
+    lo, hi = next((f.lo, f.hi) for f in fit.factors if f.name == factor)
+    step = (hi - lo) * 1e-3
+    up = pd.DataFrame([{**point, factor: point[factor] + step}])
+    down = pd.DataFrame([{**point, factor: point[factor] - step}])
+    return float((fit.predict(up)[0] - fit.predict(down)[0]) / (2 * step))
+
+
+def run_refine(ctx: StageContext, stage: RefineStage, surface: SurfaceResult) -> RefineResult:
+    """Correct the surface's solution with the simulator itself.
+
+    Probe the solution; if it misses the target by more than ``tolerance``, measure the local
+    slope of every surface factor with one probe each (a quarter half-range step, in the
+    direction the model says closes the gap) unless ``factor`` is given, then take secant
+    steps along the factor with the largest measured effect, kept inside its surface range.
+    Each probe is the mean of ``replicates`` runs; at most ``max_runs`` secant steps.
+    """
+    fit = surface.reduced
+    point = dict(zip(surface.solution.factors, surface.solution.point_natural.tolist(),
+                     strict=True))
+    history: list[dict[str, float]] = []
+
+    def probe(at: Mapping[str, float], label: str) -> float:
+        points = pd.DataFrame([{**at, "point_type": label}])
+        ledger = ctx.execute(label, points, list(at), stage.replicates)
+        value = float(ledger[ctx.response].astype(float).mean())
+        history.append({**at, ctx.response: value, "probe": label})
+        return value
+
+    def close(value: float) -> bool:
+        return abs(value - ctx.target) <= stage.tolerance * abs(ctx.target)
+
+    value = probe(point, "refine0")
+    if close(value):
+        write_csv_atomic(ctx.case_dir / "refine.csv", pd.DataFrame(history))
+        return RefineResult(stage.factor or "", dict(point), history)
+    miss = value - ctx.target
+    candidates = [stage.factor] if stage.factor else list(point)
+    for name in candidates:
+        if name not in point:
+            raise RicecalError(f"refine.factor: {name!r} is not a surface factor ({list(point)})")
+    slopes: dict[str, tuple[float, float, float]] = {}  # name -> slope, x, response at x
+    for name in candidates:
+        lo, hi = surface.ranges[name]
+        model_slope = _slope(fit, point, name)
+        direction = -np.sign(miss * model_slope) if model_slope else 1.0
+        step = direction * 0.25 * (hi - lo) / 2
+        moved = {**point, name: float(np.clip(point[name] + step, lo, hi))}
+        if moved[name] == point[name]:
+            continue
+        measured = probe(moved, f"refine_slope_{name}")
+        slopes[name] = ((measured - value) / (moved[name] - point[name]), moved[name], measured)
+    if not slopes:
+        write_csv_atomic(ctx.case_dir / "refine.csv", pd.DataFrame(history))
+        return RefineResult("", dict(point), history)
+    factor = max(slopes, key=lambda n: abs(slopes[n][0]) * (surface.ranges[n][1]
+                                                         - surface.ranges[n][0]))
+    _, moved_x, measured = slopes[factor]
+    lo, hi = surface.ranges[factor]
+    track = [(point[factor], value), (moved_x, measured)]
+    current = {**point, factor: moved_x}
+    for k in range(1, stage.max_runs + 1):
+        (x0, y0), (x1, y1) = track[-2], track[-1]
+        if close(y1) or x1 == x0 or y1 == y0:
+            break
+        slope = (y1 - y0) / (x1 - x0)
+        x2 = float(np.clip(x1 - (y1 - ctx.target) / slope, lo, hi))
+        if x2 == x1:
+            break  # pinned at the range edge: the target is out of reach along this factor
+        current = {**current, factor: x2}
+        track.append((x2, probe(current, f"refine{k}")))
+    best = min(history, key=lambda h: abs(h[ctx.response] - ctx.target))
+    write_csv_atomic(ctx.case_dir / "refine.csv", pd.DataFrame(history))
+    return RefineResult(factor, {n: float(best[n]) for n in point}, history)
 
 
 @dataclass

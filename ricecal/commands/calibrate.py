@@ -34,8 +34,9 @@ def run(args: argparse.Namespace) -> int:
     if args.quick:
         out = out.parent / f"{out.name}-quick" if args.out is None else out
     try:
-        records = calibrate(spec, out, quick=args.quick, workers=args.workers,
-                            scheduler=args.scheduler, progress=not args.no_progress)
+        records = calibrate(spec, out, args.spec.resolve().parent, quick=args.quick,
+                            workers=args.workers, scheduler=args.scheduler,
+                            progress=not args.no_progress)
     except RicecalError as error:
         message = str(error)
         if not message.startswith(str(out.resolve())) and not message.startswith(str(out)):
