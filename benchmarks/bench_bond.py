@@ -1,17 +1,25 @@
 """Cost of the parallel-bond extension.
 
-1. 1000 bonded seeds (5-sphere chains, 4 bonds each) on a floor under gravity:
-   CPU time per step with bonds (ricecal-bond) over the same deck without bonds
-   (plain ``liggghts``, no fix external).  Goal: <= 1.15.  Two layouts: "dense" (a packed
-   block, every sphere touching its lateral neighbours, as in a heap) and "loose" (seeds
-   0.5 mm apart, hardly any contacts: the worst case for the ratio).
-2. The same free vibrating bonded pair in LIGGGHTS + extension and in LAMMPS BPM
-   (bond_style bpm/rotational smooth no): wall time ratio of the time-stepping loop.
+CPU time per step with bonds (``ricecal-bond``) over the same deck without bonds (plain
+``liggghts``, no fix external), goal <= 1.15, for three decks:
 
-The machine is shared, so LIGGGHTS steps are timed as child CPU time (user + sys) of a
-run of N steps minus that of the same deck run for 1 step (start-up and read_data).
+* ``rice``: 1000 bonded rice seeds of ``ricecal.seed.bonded`` (250 of each state
+  broken_breast, bud1, bud2, bud3): 7 clamped matrix spheres + 1-6 bud spheres each, the
+  seed's own bonds (4750 bonds, 10250 spheres, 0.46 bonds per sphere), packed side by side,
+  buds started at random velocities up to 0.05 m/s, gravity, floor.
+* ``dense`` / ``loose``: 1000 straight 5-sphere chains (4 bonds each, 0.8 bonds per sphere)
+  in a packed block (every sphere touching its lateral neighbours) or a loose cloud (hardly
+  any contacts: the worst case for the ratio).
 
-Run:  .venv/bin/python benchmarks/bench_bond.py [--steps 2000] [--repeat 3] [--json out.json]
+and the same free vibrating bonded pair in LIGGGHTS + extension and in LAMMPS BPM
+(bond_style bpm/rotational smooth no): ratio of the time-stepping loop wall times.
+
+The machine is shared, so LIGGGHTS steps are timed as child CPU time (user + sys) of a run of
+N steps minus that of the same deck run for 1 step (start-up, read_data, bond file), with the
+bonded and plain runs alternating (see ``bench_case``).
+
+Run:  .venv/bin/python benchmarks/bench_bond.py [--steps 3000] [--repeat 3] [--cases ...]
+      [--json out.json]      (about 3 minutes)
 """
 
 from __future__ import annotations
@@ -33,6 +41,7 @@ sys.path.insert(0, str(ROOT))
 
 from ricecal.bond import BondType, driver_path, write_bond_file  # noqa: E402
 from ricecal.bond.reference import PairSpec, run_lammps_pair  # noqa: E402
+from ricecal.seed.bonded import BUD_TYPE, MATRIX_TYPE, build_bonded_seed  # noqa: E402
 
 R, D, RHO = 1e-3, 2e-3, 1000.0
 SPHERES_PER_SEED = 5
@@ -95,6 +104,84 @@ run {steps}
 """
 
 
+# ---- 1000 bonded rice seeds (ricecal.seed.bonded): clamped matrix + bonded bud ----
+# As in the shear test of ricecal.seed.bonded, the 7 matrix spheres of a seed are clamped (not
+# integrated: the matrix does not deform) and the 1-6 bud spheres (nve/sphere) hang on it by
+# the seed's bonds.  LIGGGHTS 3.8 cannot place a multisphere body at a given point (fix insert
+# needs an insertion region of >= 1e-10 m^3), so the buds could not be put on rigid bodies.
+
+SEED_STATES = ("broken_breast", "bud1", "bud2", "bud3")  # cycled: 250 seeds of each
+SEED_GRID = (10, 10, 10)
+SEED_PITCH = (0.0135, 2.25e-3, 2.25e-3)  # widest matrix spheres 10 um apart side by side
+SEED_RHO, SEED_SPEED = 1060.0, 0.05
+
+
+def _f(value: float) -> str:
+    return repr(float(value))
+
+
+def bonded_seed_files(folder: Path) -> dict[str, int]:
+    """Data file of 1000 seeds (matrix type 1, bud type 2) and their bond file."""
+    kinds = [build_bonded_seed(s) for s in SEED_STATES]
+    radius = {float(r) for k in kinds for r in k.bond_radius}
+    if len(radius) != 1:
+        raise RuntimeError(f"seed bonds have several radii {radius}: one bond type assumed")
+    bond = BondType(Sn=1e10, St=5e9, sigma_c=5e6, tau_c=5e6, radius=radius.pop(), damp=0.1)
+    nx, ny, nz = SEED_GRID
+    px, py, pz = SEED_PITCH
+    rng = np.random.default_rng(11)
+    atoms, vels, pairs = [], [], []
+    tag = 0
+    for n, (i, j, k) in enumerate(np.ndindex(nx, ny, nz)):
+        kind = kinds[n % len(kinds)]
+        centre = np.array([0.005 + i * px, (j - (ny - 1) / 2) * py, 1.2e-3 + k * pz])
+        v = rng.uniform(-SEED_SPEED, SEED_SPEED, 3)
+        for c, r, bud in zip(kind.seed.centers, kind.seed.radii, kind.seed.is_bud, strict=True):
+            tag += 1
+            x, y, z = centre + c
+            atoms.append(f"{tag} {BUD_TYPE if bud else MATRIX_TYPE} {_f(2 * r)} {_f(SEED_RHO)} "
+                         f"{_f(x)} {_f(y)} {_f(z)}")
+            vx, vy, vz = v if bud else (0.0, 0.0, 0.0)
+            vels.append(f"{tag} {_f(vx)} {_f(vy)} {_f(vz)} 0 0 0")
+        pairs.append(kind.pairs + 1 + tag - kind.seed.n_spheres)
+    (folder / "seeds.data").write_text(
+        f"{nx * ny * nz} bonded seeds\n\n{tag} atoms\n2 atom types\n\n"
+        "-0.001 0.14 xlo xhi\n-0.015 0.015 ylo yhi\n0 0.03 zlo zhi\n\n"
+        "Atoms\n\n" + "\n".join(atoms) + "\n\nVelocities\n\n" + "\n".join(vels) + "\n")
+    ids = np.vstack(pairs)
+    write_bond_file(folder / "bonds.txt", {1: bond}, ids)
+    return {"seeds": nx * ny * nz, "spheres": tag, "bonds": len(ids)}
+
+
+def bonded_seed_deck(steps: int, bonded: bool) -> str:
+    """Clamped matrix spheres (no integrator), free bud spheres; like templates/shear.in.j2
+    no matrix-matrix and bud-bud contacts (bonded bud spheres overlap by design)."""
+    fix = "fix bonds all external pf/callback 1 1\n" if bonded else ""
+    return f"""atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+read_data seeds.data
+neighbor 0.0005 bin
+neigh_modify delay 0 exclude type {MATRIX_TYPE} {MATRIX_TYPE} exclude type {BUD_TYPE} {BUD_TYPE}
+fix m1 all property/global youngsModulus peratomtype 5e6 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-6
+group bud type {BUD_TYPE}
+fix grav bud gravity 9.81 vector 0 0 -1
+fix floor bud wall/gran model hertz tangential history primitive type 1 zplane 0.0
+fix integ bud nve/sphere
+{fix}thermo 1000
+run {steps}
+"""
+
+
 def loop_time(log: Path) -> float:
     match = LOOP.findall(log.read_text())
     if not match:
@@ -115,31 +202,59 @@ def run(cmd: list[str], cwd: Path) -> tuple[float, float]:
     return time.perf_counter() - start, usage.ru_utime + usage.ru_stime
 
 
-def bench_seeds(folder: Path, layout: str, steps: int, repeat: int) -> dict[str, float]:
-    folder.mkdir()
+def chain_case(folder: Path, layout: str, steps: int) -> dict[str, int]:
+    """Files of the 5-sphere chain case; returns its sizes."""
     pairs = seed_data(folder / "seeds.data", layout)
     write_bond_file(folder / "bonds.txt", {1: BOND}, pairs)
     for n in (1, steps):
         (folder / f"bonded{n}.in").write_text(seed_deck(n, True))
         (folder / f"plain{n}.in").write_text(seed_deck(n, False))
+    return {"seeds": len(pairs) // (SPHERES_PER_SEED - 1),
+            "spheres": len(pairs) * SPHERES_PER_SEED // (SPHERES_PER_SEED - 1),
+            "bonds": len(pairs)}
+
+
+def rice_case(folder: Path, steps: int) -> dict[str, int]:
+    """Files of the 1000 bonded rice seeds case; returns its sizes."""
+    sizes = bonded_seed_files(folder)
+    for n in (1, steps):
+        (folder / f"bonded{n}.in").write_text(bonded_seed_deck(n, True))
+        (folder / f"plain{n}.in").write_text(bonded_seed_deck(n, False))
+    return sizes
+
+
+def bench_case(folder: Path, name: str, steps: int, repeat: int) -> dict[str, float]:
+    """CPU time per step with bonds (ricecal-bond) and without (liggghts, no fix external).
+
+    Each repeat runs bonded N steps, plain N steps, bonded 1 step, plain 1 step, back to back,
+    so that a change of machine load hits both sides; a step costs (N-step run - 1-step run)
+    / (N - 1).  Reported: the minimum step time of each side over the repeats and the median
+    of the per-repeat ratios.
+    """
+    folder.mkdir()
+    sizes = rice_case(folder, steps) if name == "rice" else chain_case(folder, name, steps)
     common = ["-echo", "none", "-screen", "none", "-log", "log.txt"]
+    heads = {"bonded": [str(driver_path()), "-bonds", "bonds.txt", "-breaks", "breaks.csv"],
+             "plain": ["liggghts"]}
     cpu: dict[str, list[float]] = {"bonded": [], "plain": []}
     for _ in range(repeat):
-        for kind in ("bonded", "plain"):
-            head = ([str(driver_path()), "-bonds", "bonds.txt", "-breaks", "breaks.csv"]
-                    if kind == "bonded" else ["liggghts"])
-            _, long_run = run([*head, "-in", f"{kind}{steps}.in", *common], folder)
-            broken = len((folder / "breaks.csv").read_text().splitlines()) - 1
-            _, short_run = run([*head, "-in", f"{kind}1.in", *common], folder)
-            cpu[kind].append((long_run - short_run) / (steps - 1))
+        long_run = {k: run([*h, "-in", f"{k}{steps}.in", *common], folder)[1]
+                    for k, h in heads.items()}
+        broken = len((folder / "breaks.csv").read_text().splitlines()) - 1
+        for k, h in heads.items():
+            short_run = run([*h, "-in", f"{k}1.in", *common], folder)[1]
+            cpu[k].append((long_run[k] - short_run) / (steps - 1))
     bonded, plain = min(cpu["bonded"]), min(cpu["plain"])
-    return {"layout": layout, "atoms": len(pairs) * SPHERES_PER_SEED // (SPHERES_PER_SEED - 1),
-            "bonds": len(pairs), "steps": steps, "broken": broken,
+    ratios = [b / p for b, p in zip(cpu["bonded"], cpu["plain"], strict=True)]
+    return {"case": name, **sizes, "steps": steps, "repeat": repeat, "broken": broken,
             "step_cpu_bonded_us": 1e6 * bonded, "step_cpu_plain_us": 1e6 * plain,
-            "ratio": bonded / plain}
+            "ns_per_bond_step": 1e9 * (bonded - plain) / sizes["bonds"],
+            "ratio": bonded / plain, "ratio_median": float(np.median(ratios))}
 
 
-def bench_pair(folder: Path, steps: int) -> dict[str, float]:
+def bench_pair(folder: Path, steps: int, repeat: int) -> dict[str, float]:
+    """Loop wall times of the free pair, LIGGGHTS + ricecal-bond and LAMMPS BPM alternating;
+    the minimum of each over the repeats."""
     spec = PairSpec(x2=1.1 * D, d=D, rho=(RHO, RHO), v=((-0.01, 0, 0), (0.01, 0, 0)),
                     w=((-1.0, 0, 0), (1.0, 0, 0)))
     bond = BondType(Sn=1e10, St=5e9, lambda_=1.0)
@@ -151,36 +266,48 @@ def bench_pair(folder: Path, steps: int) -> dict[str, float]:
     (folder / "pair.in").write_text(sphere_deck(spheres, steps, dt=2e-7).replace(
         "thermo 1000", f"thermo {steps}"))
     write_bond_file(folder / "pair_bonds.txt", {1: bond}, [(1, 2)])
-    wall_ours, _ = run([str(driver_path()), "-in", "pair.in", "-log", "pair.log", "-bonds",
-                     "pair_bonds.txt", "-breaks", "pair_breaks.csv", "-echo", "none",
-                     "-screen", "none"], folder)
-    loop_ours = loop_time(folder / "pair.log")
-    _, loop_lammps = run_lammps_pair(spec, bond, steps, 2e-7, folder / "lammps",
-                                     dump_every=steps)
-    return {"steps": steps, "loop_liggghts_ext_s": loop_ours, "loop_lammps_s": loop_lammps,
-            "ratio": loop_ours / loop_lammps, "process_liggghts_ext_s": wall_ours}
+    ours, lammps = [], []
+    for _ in range(repeat):
+        run([str(driver_path()), "-in", "pair.in", "-log", "pair.log", "-bonds",
+             "pair_bonds.txt", "-breaks", "pair_breaks.csv", "-echo", "none", "-screen", "none"],
+            folder)
+        ours.append(loop_time(folder / "pair.log"))
+        lammps.append(run_lammps_pair(spec, bond, steps, 2e-7, folder / "lammps",
+                                      dump_every=steps)[1])
+    return {"steps": steps, "repeat": repeat, "loop_liggghts_ext_s": min(ours),
+            "loop_lammps_s": min(lammps), "ratio": min(ours) / min(lammps)}
+
+
+CASES = ("rice", "dense", "loose")
+TITLES = {"rice": "1000 bonded rice seeds (clamped 7-sphere matrix + 1-6 bonded bud spheres)",
+          "dense": "1000 5-sphere chains, dense block",
+          "loose": "1000 5-sphere chains, loose cloud"}
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=2000, help="steps of the seed cases")
+    parser.add_argument("--steps", type=int, default=3000, help="steps of the seed cases")
     parser.add_argument("--pair-steps", type=int, default=200000, help="steps of the pair case")
-    parser.add_argument("--repeat", type=int, default=3, help="repeats (minimum is reported)")
+    parser.add_argument("--repeat", type=int, default=3, help="alternating repeats")
+    parser.add_argument("--cases", nargs="*", choices=CASES, default=list(CASES))
     parser.add_argument("--json", type=Path, help="also write the figures to this file")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_bond_") as tmp:
-        seeds = [bench_seeds(Path(tmp) / lay, lay, args.steps, args.repeat) for lay in LAYOUTS]
-        pair = bench_pair(Path(tmp), args.pair_steps)
-    for case in seeds:
-        print(f"1000 bonded seeds, {case['layout']}: {case['atoms']} spheres, {case['bonds']} "
-              f"bonds, {case['steps']} steps, {case['broken']} bonds broken")
+        cases = [bench_case(Path(tmp) / c, c, args.steps, args.repeat) for c in args.cases]
+        pair = bench_pair(Path(tmp), args.pair_steps, args.repeat)
+    for case in cases:
+        print(f"{TITLES[case['case']]}: {case['spheres']} spheres, {case['bonds']} bonds, "
+              f"{case['steps']} steps, {case['broken']} bonds broken")
         print(f"  CPU per step with bonds {case['step_cpu_bonded_us']:.0f} us, without "
-              f"{case['step_cpu_plain_us']:.0f} us -> ratio {case['ratio']:.3f} (goal <= 1.15)")
-    print(f"two-sphere pair, {pair['steps']} steps: LIGGGHTS+ricecal-bond "
+              f"{case['step_cpu_plain_us']:.0f} us -> ratio {case['ratio']:.3f} (median of "
+              f"{case['repeat']} alternating pairs {case['ratio_median']:.3f}; goal <= 1.15), "
+              f"{case['ns_per_bond_step']:.0f} ns per bond and step")
+    print(f"two-sphere pair, {pair['steps']} steps, best of {pair['repeat']}: "
+          "LIGGGHTS+ricecal-bond "
           f"{pair['loop_liggghts_ext_s']:.3f} s, LAMMPS BPM {pair['loop_lammps_s']:.3f} s "
           f"-> ratio {pair['ratio']:.3f}")
     if args.json:
-        args.json.write_text(json.dumps({"seeds": seeds, "pair": pair}, indent=2))
+        args.json.write_text(json.dumps({"cases": cases, "pair": pair}, indent=2))
     return 0
 
 

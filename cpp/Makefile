@@ -3,8 +3,13 @@
 #   make -C cpp clean
 # The MPI compiler wrapper (LIGGGHTS headers include mpi.h); override with MPICXX=...
 MPICXX   ?= mpicxx
-CXXFLAGS ?= -O2
-CXXFLAGS += -std=c++11 -Wall -Wextra -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX
+# -fopenmp-simd: honour "#pragma omp simd" (no OpenMP runtime); -ffp-contract=off: no fused
+# multiply-add anywhere, so the AVX2 and SSE2 clones of the bond kernel give identical numbers;
+# -fno-math-errno: sqrt need not set errno (same results), so the kernel can be vectorised.
+# (CXXFLAGS given on the command line replace only the optimisation flags.)
+CXXFLAGS ?= -O3
+BASEFLAGS = -fopenmp-simd -ffp-contract=off -fno-math-errno -std=c++11 -Wall -Wextra -DOMPI_SKIP_MPICXX \
+            -DMPICH_SKIP_MPICXX
 LIGGGHTS_INC ?= /usr/include/liggghts
 LIBS     = -lliggghts
 BUILD    = ../build
@@ -18,12 +23,12 @@ all: $(BIN)
 
 $(BIN): $(OBJ)
 	@mkdir -p $(dir $@)
-	$(MPICXX) $(CXXFLAGS) -o $@ $(OBJ) $(LIBS)
+	$(MPICXX) $(CXXFLAGS) $(BASEFLAGS) -o $@ $(OBJ) $(LIBS)
 
 # LIGGGHTS headers are system headers: their own warnings are not ours.
 $(OBJDIR)/%.o: ricecal_bond/%.cpp $(HDR)
 	@mkdir -p $(OBJDIR)
-	$(MPICXX) $(CXXFLAGS) -isystem $(LIGGGHTS_INC) -c $< -o $@
+	$(MPICXX) $(CXXFLAGS) $(BASEFLAGS) -isystem $(LIGGGHTS_INC) -c $< -o $@
 
 clean:
 	rm -rf $(OBJDIR) $(BIN)

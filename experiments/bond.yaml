@@ -49,13 +49,14 @@ surface:
   reduce: hierarchical
   pick: center
 # Placement scatter (+-0.02 mm blade jitter) gives a few % run-to-run spread near the
-# slip/break transition, so probes and verification average several runs.
+# slip/break transition (occasional early breaks), so probes and verification average
+# several runs: the verification mean of 10 has a standard error of ~1.5 %.
 verify:
-  replicates: 6
+  replicates: 10
   tolerance: 0.03
 # The quadratic surface fits this two-mechanism response (slip vs break) only roughly, so the
 # solution is corrected with real runs along the strongest factor before verification.
 refine:
   max_runs: 4
   tolerance: 0.01
-  replicates: 3
+  replicates: 4

@@ -97,6 +97,17 @@ bool BondModel::add_bond(long id1, long id2, int type, const BondParams &p,
     throw BondError(os.str());
   }
   b.n = (1.0 / L) * d;
+  const double row[] = {b.f1, b.kn, b.kt, b.ktw, b.kb, b.cn, b.ct, b.ctw, b.cb, b.inv_A,
+                        b.r_over_I, b.r_over_J, p.sigma_c, p.tau_c, b.n.x, b.n.y, b.n.z};
+  const size_t nrow = sizeof(row) / sizeof(row[0]);
+  for (int c = 0; c < N_ROW_COL; ++c)
+    table_.col[c].push_back(static_cast<size_t>(c) < nrow ? row[c] : 0.0);
+  table_.bond.push_back(static_cast<int>(bonds_.size()));
+  table_.tag1.push_back(static_cast<int>(id1));
+  table_.tag2.push_back(static_cast<int>(id2));
+  table_.i1.push_back(i);
+  table_.i2.push_back(j);
+  if (p.damp > 0) any_damp_ = true;
   bonds_.push_back(b);
   return true;
 }
@@ -163,73 +174,206 @@ long BondModel::form(const FormRule &r, const BondParams &p, const std::string &
   return made;
 }
 
-void BondModel::apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
-                      double time, std::vector<BreakEvent> &breaks) {
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
-  double **x = atom->x, **v = atom->v, **om = atom->omega, **tq = atom->torque;
-  for (Bond &b : bonds_) {
-    if (!b.active) continue;
-    const int i = (b.id1 <= atom->map_tag_max) ? atom->map(static_cast<int>(b.id1)) : -1;
-    const int j = (b.id2 <= atom->map_tag_max) ? atom->map(static_cast<int>(b.id2)) : -1;
+void BondModel::sync_row(size_t r) {
+  Bond &b = bonds_[table_.bond[r]];
+  BondTable &t = table_;
+  b.n = Vec3(t[C_NX][r], t[C_NY][r], t[C_NZ][r]);
+  b.Fn = t[C_FN][r];
+  b.Ft = Vec3(t[C_FTX][r], t[C_FTY][r], t[C_FTZ][r]);
+  b.Mn = t[C_MN][r];
+  b.Mt = Vec3(t[C_MTX][r], t[C_MTY][r], t[C_MTZ][r]);
+}
+
+void BondModel::sync() {
+  for (size_t r = 0; r < table_.size(); ++r) sync_row(r);
+}
+
+void BondModel::remove_rows(const std::vector<char> &flag) {
+  const size_t n = table_.size();
+  size_t w = 0;
+  for (size_t r = 0; r < n; ++r) {
+    if (flag[r]) continue;
+    if (w != r) {
+      for (int c = 0; c < N_ROW_COL; ++c) table_.col[c][w] = table_.col[c][r];
+      table_.bond[w] = table_.bond[r];
+      table_.tag1[w] = table_.tag1[r];
+      table_.tag2[w] = table_.tag2[r];
+      table_.i1[w] = table_.i1[r];
+      table_.i2[w] = table_.i2[r];
+    }
+    ++w;
+  }
+  for (int c = 0; c < N_ROW_COL; ++c) table_.col[c].resize(w);
+  table_.bond.resize(w);
+  table_.tag1.resize(w);
+  table_.tag2.resize(w);
+  table_.i1.resize(w);
+  table_.i2.resize(w);
+}
+
+bool BondModel::lookup(LAMMPS_NS::Atom *atom, std::vector<char> &lost) {
+  const size_t n = table_.size();
+  const int nlocal = atom->nlocal, tag_max = atom->map_tag_max;
+  const int *tag1 = table_.tag1.data(), *tag2 = table_.tag2.data();
+  int *i1 = table_.i1.data(), *i2 = table_.i2.data();
+  bool ok = true, moved = false;
+  for (size_t r = 0; r < n; ++r) {
+    const int i = tag1[r] <= tag_max ? atom->map(tag1[r]) : -1;
+    const int j = tag2[r] <= tag_max ? atom->map(tag2[r]) : -1;
+    moved |= (i != i1[r]) | (j != i2[r]);
+    i1[r] = i;
+    i2[r] = j;
     if (i < 0 || j < 0 || i >= nlocal || j >= nlocal) {  // an atom left the simulation
+      if (ok) lost.assign(n, 0);
+      lost[r] = 1;
+      ok = false;
+    }
+  }
+  if (ok && moved) reorder();
+  return ok;
+}
+
+void BondModel::reorder() {
+  const size_t n = table_.size();
+  std::vector<size_t> perm(n);
+  for (size_t r = 0; r < n; ++r) perm[r] = r;
+  const int *i1 = table_.i1.data(), *i2 = table_.i2.data();
+  std::stable_sort(perm.begin(), perm.end(), [&](size_t a, size_t b) {
+    return std::min(i1[a], i2[a]) < std::min(i1[b], i2[b]);
+  });
+  std::vector<double> dtmp(n);
+  for (int c = 0; c < N_ROW_COL; ++c) {
+    std::vector<double> &col = table_.col[c];
+    for (size_t r = 0; r < n; ++r) dtmp[r] = col[perm[r]];
+    col.swap(dtmp);
+  }
+  std::vector<int> itmp(n);
+  std::vector<int> *ints[] = {&table_.bond, &table_.tag1, &table_.tag2, &table_.i1, &table_.i2};
+  for (std::vector<int> *v : ints) {
+    for (size_t r = 0; r < n; ++r) itmp[r] = (*v)[perm[r]];
+    v->swap(itmp);
+  }
+}
+
+
+void BondModel::apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
+                      double time, std::vector<BreakEvent> &breaks, long long nbuild) {
+  event_bond_.clear();
+  const size_t first = breaks.size();
+  apply_rows(atom, fext, dt, integrate, step, time, breaks, nbuild);
+  if (event_bond_.size() < 2) return;
+  // events in the order the bonds were made, whatever the order of the table rows
+  std::vector<size_t> order(event_bond_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return event_bond_[a] < event_bond_[b]; });
+  std::vector<BreakEvent> sorted;
+  for (size_t k : order) sorted.push_back(breaks[first + k]);
+  std::copy(sorted.begin(), sorted.end(), breaks.begin() + static_cast<long>(first));
+}
+
+void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate,
+                           long step, double time, std::vector<BreakEvent> &breaks,
+                           long long nbuild) {
+  const int nlocal = atom->nlocal;
+  // LIGGGHTS moves, adds or removes atoms only when it rebuilds the neighbour lists; between
+  // rebuilds the local indices of the last step hold and the only non-zero rows of fexternal
+  // are those of the bonded atoms (written by the last step).
+  const AtomLayout now{nbuild, nlocal, atom->map_tag_max, fext[0], atom->x[0]};
+  const bool same = layout_valid_ && now == layout_;
+  layout_ = now;
+  layout_valid_ = true;
+  if (!same) {
+    if (nlocal > 0) std::memset(fext[0], 0, 3 * sizeof(double) * static_cast<size_t>(nlocal));
+  } else {
+    double *f0 = fext[0];
+    const int *i1 = table_.i1.data(), *i2 = table_.i2.data();
+    for (size_t r = 0; r < table_.size(); ++r) {
+      double *a = f0 + 3 * static_cast<size_t>(i1[r]), *b = f0 + 3 * static_cast<size_t>(i2[r]);
+      a[0] = a[1] = a[2] = b[0] = b[1] = b[2] = 0.0;
+    }
+  }
+  if (table_.size() == 0) return;
+  std::vector<char> flag;
+  // rare: drop the bonds whose atoms are gone, then look up again
+  while (!same && !lookup(atom, flag)) {
+    for (size_t r = 0; r < table_.size(); ++r) {
+      if (!flag[r]) continue;
+      Bond &b = bonds_[table_.bond[r]];
+      sync_row(r);
       b.active = false;
       ++nbroken_;
       breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, "lost"});
-      continue;
+      event_bond_.push_back(table_.bond[r]);
     }
-    const Vec3 d = Vec3(x[j]) - Vec3(x[i]);
-    const double L = norm(d);
-    const Vec3 n = (1.0 / L) * d;
-    const double di = L * b.f1;
-    const Vec3 rci = di * n, rcj = -(L - di) * n;  // centre -> contact point
-    const Vec3 wi(om[i]), wj(om[j]);
-    const Vec3 vrel = Vec3(v[j]) + cross(wj, rcj) - Vec3(v[i]) - cross(wi, rci);
-    const double vn = dot(vrel, n);
-    const Vec3 vt = vrel - vn * n;
-    const Vec3 wrel = wj - wi;
-    const double wn = dot(wrel, n);
-    const Vec3 wt = wrel - wn * n;
-    const BondParams &p = b.p;
-    if (integrate) {
-      // carry the stored shear force and bending moment with the bond frame: tilt of the
-      // axis, then spin about it by the mean spin of the two atoms (one exact rotation
-      // that maps the old axis onto the new one, so Ft and Mt stay perpendicular to n)
-      const FrameRotation turn(b.n, n, 0.25 * dot(wi + wj, n) * dt);
-      b.Ft = turn.apply(b.Ft);
-      b.Mt = turn.apply(b.Mt);
-      b.n = n;
-      b.Fn -= b.kn * vn * dt;
-      b.Ft = b.Ft - (b.kt * dt) * vt;
-      b.Mn -= b.ktw * wn * dt;
-      b.Mt = b.Mt - (b.kb * dt) * wt;
-      // sigma >= sigma_c and tau >= tau_c tested without square roots
-      const double room_t = p.sigma_c + b.Fn * b.inv_A;              // left for |Mt| R / I
-      const double room_s = p.tau_c - std::fabs(b.Mn) * b.r_over_J;  // left for |Ft| / A
-      const double mt_stress2 = dot(b.Mt, b.Mt) * b.r_over_I * b.r_over_I;
-      const double ft_stress2 = dot(b.Ft, b.Ft) * b.inv_A * b.inv_A;
-      const bool tension = room_t <= 0 || mt_stress2 >= room_t * room_t;
-      const bool shear = room_s <= 0 || ft_stress2 >= room_s * room_s;
-      if (tension || shear) {
-        update_stresses(b);
-        b.active = false;
-        ++nbroken_;
-        const char *mode = tension && shear ? "tension+shear" : (tension ? "tension" : "shear");
-        breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, mode});
-        continue;
-      }
-    }
-    Vec3 F = b.Fn * n + b.Ft;
-    Vec3 M = b.Mn * n + b.Mt;
-    if (p.damp > 0) {
-      F = F - (b.cn * vn) * n - b.ct * vt;
-      M = M - (b.ctw * wn) * n - b.cb * wt;
-    }
-    add_to(fext[j], F);
-    add_to(fext[i], -F);
-    add_to(tq[j], cross(rcj, F) + M);
-    add_to(tq[i], cross(rci, -F) - M);
+    remove_rows(flag);
+    flag.clear();
+    if (table_.size() == 0) return;
   }
+  const size_t n = table_.size();
+  BondTable &t = table_;
+  const int *i1 = t.i1.data(), *i2 = t.i2.data();
+  const double *brk = t[C_BROKEN];
+  double *Fx = t[C_FX], *Fy = t[C_FY], *Fz = t[C_FZ];
+  double *T1x = t[C_T1X], *T1y = t[C_T1Y], *T1z = t[C_T1Z];
+  double *T2x = t[C_T2X], *T2y = t[C_T2Y], *T2z = t[C_T2Z];
+  double *f0 = fext[0], *t0 = atom->torque[0];
+  bool any_broken = false;
+  for (size_t start = 0; start < n; start += kBlock) {
+    const size_t m = std::min(kBlock, n - start);
+    bond_kernel(t, start, m, atom->x[0], atom->v[0], atom->omega[0], dt, integrate, any_damp_);
+    if (integrate) {
+      bool any = false;
+      for (size_t k = 0; k < m; ++k) any |= brk[start + k] != 0.0;
+      for (size_t k = 0; any && k < m; ++k) {
+        if (brk[start + k] == 0.0) continue;  // a broken bond's force is not applied
+        Fx[k] = Fy[k] = Fz[k] = T1x[k] = T1y[k] = T1z[k] = T2x[k] = T2y[k] = T2z[k] = 0.0;
+      }
+      any_broken |= any;
+    }
+    for (size_t k = 0; k < m; ++k) {  // scatter in row order
+      const size_t a = 3 * static_cast<size_t>(i1[start + k]);
+      const size_t b = 3 * static_cast<size_t>(i2[start + k]);
+      f0[b] += Fx[k];
+      f0[b + 1] += Fy[k];
+      f0[b + 2] += Fz[k];
+      f0[a] += -Fx[k];
+      f0[a + 1] += -Fy[k];
+      f0[a + 2] += -Fz[k];
+      t0[b] += T2x[k];
+      t0[b + 1] += T2y[k];
+      t0[b + 2] += T2z[k];
+      t0[a] += T1x[k];
+      t0[a + 1] += T1y[k];
+      t0[a + 2] += T1z[k];
+    }
+  }
+  if (any_broken) record_breaks(step, time, breaks);
+}
+
+void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &breaks) {
+  const size_t n = table_.size();
+  const double *brk = table_[C_BROKEN];
+  std::vector<char> flag(n, 0);
+  for (size_t r = 0; r < n; ++r) {
+    if (brk[r] == 0.0) continue;
+    Bond &b = bonds_[table_.bond[r]];
+    sync_row(r);
+    update_stresses(b);
+    b.active = false;
+    ++nbroken_;
+    // the kernel's test again, on the same numbers, to name the mode
+    const double room_t = b.p.sigma_c + b.Fn * b.inv_A;
+    const double room_s = b.p.tau_c - std::fabs(b.Mn) * b.r_over_J;
+    const bool tension =
+        room_t <= 0 || dot(b.Mt, b.Mt) * b.r_over_I * b.r_over_I >= room_t * room_t;
+    const bool shear = room_s <= 0 || dot(b.Ft, b.Ft) * b.inv_A * b.inv_A >= room_s * room_s;
+    const char *mode = tension && shear ? "tension+shear" : (tension ? "tension" : "shear");
+    breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, mode});
+    event_bond_.push_back(table_.bond[r]);
+    flag[r] = 1;
+  }
+  remove_rows(flag);
 }
 
 void update_stresses(Bond &b) {
@@ -238,6 +382,7 @@ void update_stresses(Bond &b) {
 }
 
 BondTotals BondModel::totals() {
+  sync();
   BondTotals t;
   t.nbroken = nbroken_;
   for (Bond &b : bonds_) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bond_file.h"
+#include "bond_kernel.h"
 #include "vec3.h"
 
 namespace LAMMPS_NS {
@@ -61,16 +62,52 @@ class BondModel {
   long form(const FormRule &r, const BondParams &p, const std::string &path,
             LAMMPS_NS::Atom *atom, LAMMPS_NS::Modify *modify);
   // One callback: zero fext, update (if integrate) and apply every active bond.
+  // nbuild: LIGGGHTS' count of neighbour-list builds (neighbor->ncalls).
   void apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
-             double time, std::vector<BreakEvent> &breaks);
+             double time, std::vector<BreakEvent> &breaks, long long nbuild);
+  // Forgets the atom layout of the last call (the next call looks every atom up again).
+  void invalidate() { layout_valid_ = false; }
   // Totals over the intact bonds (refreshes their sigma and tau).
   BondTotals totals();
-  // All bonds, broken ones included; call totals() first for current sigma and tau.
-  const std::vector<Bond> &bonds() const { return bonds_; }
+  // All bonds, broken ones included, with their current state; call totals() first for
+  // current sigma and tau.
+  const std::vector<Bond> &bonds() {
+    sync();
+    return bonds_;
+  }
 
  private:
   bool add_bond(long id1, long id2, int type, const BondParams &p, LAMMPS_NS::Atom *atom);
-  std::vector<Bond> bonds_;
+  // Copies the state of the intact bonds from the SoA table into bonds_.
+  void sync();
+  void sync_row(size_t r);
+  // Removes the rows whose flag is set, keeping the order of the others.
+  void remove_rows(const std::vector<char> &flag);
+  // Local indices of the atoms of every row; false (and rows flagged) if atoms are gone.
+  // When LIGGGHTS has reordered its atoms (sorting, exchange), reorders the rows by atom index
+  // so that the kernel and the scatter walk the atom arrays in memory order.
+  bool lookup(LAMMPS_NS::Atom *atom, std::vector<char> &lost);
+  void reorder();
+  void apply_rows(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
+                  double time, std::vector<BreakEvent> &breaks, long long nbuild);
+  // What must not change for the local indices of the last call to stay valid.
+  struct AtomLayout {
+    long long nbuild;
+    int nlocal, tag_max;
+    const double *fext, *x;
+    bool operator==(const AtomLayout &o) const {
+      return nbuild == o.nbuild && nlocal == o.nlocal && tag_max == o.tag_max &&
+             fext == o.fext && x == o.x;
+    }
+  };
+  AtomLayout layout_{};
+  bool layout_valid_ = false;
+  // Marks the rows flagged by the kernel as broken, logs them and drops them from table_.
+  void record_breaks(long step, double time, std::vector<BreakEvent> &breaks);
+  std::vector<Bond> bonds_;  // every bond ever made; state of intact ones lives in table_
+  BondTable table_;          // intact bonds (row order: see bond_kernel.h)
+  bool any_damp_ = false;
+  std::vector<int> event_bond_;  // bond index of each event of the current apply()
   std::set<std::pair<long, long> > pairs_;  // every bond ever made, broken ones included
   long nbroken_ = 0;
 };

@@ -18,6 +18,7 @@
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "variable.h"
 
@@ -130,6 +131,7 @@ void Driver::before_run() {
     throw BondError(std::string("ricecal-bond: fix ") + found->id + " must use group all");
   fix_ = static_cast<LAMMPS_NS::FixExternal *>(found);
   fix_->set_callback(&Driver::callback, this);
+  model_.invalidate();  // the deck may have changed atoms between runs
 }
 
 void Driver::after_run() {
@@ -160,7 +162,8 @@ void Driver::on_force(long step, double **fext) {
   }
   const double time = update->atime + (step - update->atimestep) * update->dt;
   pending_.clear();
-  model_.apply(atom, fext, update->dt, integrate, step, time, pending_);
+  model_.apply(atom, fext, update->dt, integrate, step, time, pending_,
+               static_cast<long long>(lmp_->neighbor->ncalls));
   for (const BreakEvent &e : pending_)
     breaks_out_ << e.step << "," << e.time << "," << e.id1 << "," << e.id2 << "," << e.type << ","
                 << e.sigma << "," << e.tau << "," << e.mode << "\n";

@@ -90,7 +90,8 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     rel_error = abs(verify.mean - target) / abs(target)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
-        artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir)]
+        artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir,
+                                                            target)]
     run_dirs = sorted({d for r in ctx.runs for d in r.ledger["run_dir"]})
     record = {
         "case": name,

@@ -305,6 +305,11 @@ class ShearTest:
     def responses(self, run_dir: Path) -> dict[str, float]:
         return shear_responses(Path(run_dir))
 
+    def report_artifacts(self, run_dir: Path, dest: Path, target: float) -> list[Path]:
+        """The verification run's force-displacement curve against the target (Fig. 7)."""
+        return [plot_curve(Path(run_dir), Path(dest) / "force_displacement.png",
+                           target_N=target)]
+
 
 def read_plan(run_dir: Path) -> dict:
     """The ``shear_plan.json`` of a prepared run folder."""
@@ -375,8 +380,9 @@ def shear_responses(run_dir: Path) -> dict[str, float]:
 
 
 def plot_curve(run_dir: Path, out_png: Path, measured_csv: Path | None = None,
-               title: str | None = None) -> Path:
-    """Force-displacement PNG of a run (Fig. 7-like), optionally with a measured curve.
+               title: str | None = None, target_N: float | None = None) -> Path:
+    """Force-displacement PNG of a run (Fig. 7-like), optionally with a measured curve and the
+    target peak force as a line.
 
     ``measured_csv`` needs columns ``disp_mm`` and ``force_N``.
     """
@@ -393,6 +399,8 @@ def plot_curve(run_dir: Path, out_png: Path, measured_csv: Path | None = None,
         if not {"disp_mm", "force_N"} <= set(measured.columns):
             raise RicecalError(f"{measured_csv}: needs columns disp_mm, force_N")
         ax.plot(measured["disp_mm"], measured["force_N"], "k--", label="measured")
+    if target_N is not None:
+        ax.axhline(target_N, color="tab:red", ls=":", label=f"target peak {target_N:.3g} N")
     ax.set_xlabel("blade displacement (mm)")
     ax.set_ylabel("shear force (N)")
     ax.set_title(title or f"shear test: {read_plan(run_dir)['state']}")

@@ -1,0 +1,59 @@
+// Structure-of-arrays bond state and the vectorisable per-step bond kernel.
+//
+// The hot loop is split in three passes: lookup (scalar: local indices of both atoms of every
+// bond), kernel (branch-free arithmetic over the columns, reading x, v, omega of the atoms by
+// index, vectorised across bonds; an AVX2 clone is picked at run time on CPUs that have it, plain
+// SSE2 otherwise, both without FMA so every machine gets the same numbers), scatter (scalar:
+// forces into fexternal and torques into atom->torque, in row order).  The arithmetic is
+// the same expression sequence as docs/bonds.md, operation by operation.
+#ifndef RICECAL_BOND_BOND_KERNEL_H
+#define RICECAL_BOND_BOND_KERNEL_H
+
+#include <cstddef>
+#include <vector>
+
+namespace ricecal {
+
+// Columns of the SoA table; one row per intact bond, in the order the bonds were made until
+// LIGGGHTS first moves its atoms, then sorted by atom index (BondModel::reorder).
+enum Col {
+  // constants
+  C_F1, C_KN, C_KT, C_KTW, C_KB, C_CN, C_CT, C_CTW, C_CB, C_INV_A, C_R_OVER_I, C_R_OVER_J,
+  C_SIGMA_C, C_TAU_C,
+  // state carried between steps (bond axis, Fn, Ft, Mn, Mt)
+  C_NX, C_NY, C_NZ, C_FN, C_FTX, C_FTY, C_FTZ, C_MN, C_MTX, C_MTY, C_MTZ,
+  // broken flag of this step (1.0 = broke)
+  C_BROKEN,
+  N_ROW_COL,  // the columns above have one row per bond, the ones below kBlock rows
+  // results for one block of rows: force on atom 2, torques on atoms 1 and 2
+  C_FX = N_ROW_COL, C_FY, C_FZ, C_T1X, C_T1Y, C_T1Z, C_T2X, C_T2Y, C_T2Z,
+  N_COL
+};
+
+// Rows per kernel call: the results of a block stay in L1 until they are scattered.
+const size_t kBlock = 256;
+
+struct BondTable {
+  BondTable() {
+    for (int c = N_ROW_COL; c < N_COL; ++c) col[c].resize(kBlock);
+  }
+  std::vector<double> col[N_COL];
+  std::vector<int> bond;        // index into BondModel's bond list
+  std::vector<int> tag1, tag2;  // atom ids
+  std::vector<int> i1, i2;      // local atom indices of this step
+  size_t size() const { return bond.size(); }
+  double *operator[](Col c) { return col[c].data(); }
+};
+
+// One pass of the kernel over rows [start, start + n), n <= kBlock, results in rows [0, n) of
+// the result columns; x, v, w: contiguous 3-column atom arrays (atom->x[0], atom->v[0],
+// atom->omega[0]), rows t.i1 and t.i2.  integrate: carry and increment the state and flag
+// breaks in C_BROKEN (the caller must not apply the results of broken rows); else only
+// evaluate the stored state.
+// damp: include the dashpots (all-zero coefficients give the same forces, only slower).
+void bond_kernel(BondTable &t, size_t start, size_t n, const double *x, const double *v,
+                 const double *w, double dt, bool integrate, bool damp);
+
+}  // namespace ricecal
+
+#endif
