@@ -1,0 +1,19 @@
+"""Triangle meshes for the physical tests, written as STL for LIGGGHTS."""
+
+from ricecal.geometry.io import load_stl, write_stl
+from ricecal.geometry.mesh import TriMesh
+from ricecal.geometry.probes import holding_cylinder, shear_blade
+from ricecal.geometry.stacking_box import BoxDims, build_stacking_box, size_box
+from ricecal.geometry.validate import check_mesh
+
+__all__ = [
+    "BoxDims",
+    "TriMesh",
+    "build_stacking_box",
+    "check_mesh",
+    "holding_cylinder",
+    "load_stl",
+    "shear_blade",
+    "size_box",
+    "write_stl",
+]

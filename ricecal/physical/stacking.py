@@ -1,0 +1,316 @@
+"""Side-wall-collapse stacking test (angle of repose) of rice bud seeds in LIGGGHTS.
+
+``prepare`` writes everything the deck ``templates/stacking.in.j2`` reads: the box meshes
+(sized from the seed count, see :func:`ricecal.geometry.size_box`), one sphere table per
+germination state, ``seeds.in`` (multisphere templates + number-based state mix) and
+``setup.in`` (derived numbers: domain, time step, step counts, KE threshold).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ricecal.errors import RicecalError
+from ricecal.geometry import build_stacking_box, size_box, write_stl
+from ricecal.geometry.stacking_box import BoxDims
+from ricecal.physical.base import Engine, Parameter, Value
+from ricecal.seed import STATES, BatchMix, SeedDimensions, build_seed, contact_multiplicity
+from ricecal.seed.files import metrics, write_parts, write_sphere_table
+from ricecal.seeds import prime_seed
+
+G = 9.81
+_P = Parameter
+
+#: Deck parameters. Friction/restitution defaults: Table 1 of the paper, seed-seed static
+#: and rolling friction at the CCD centre (0.56, 0.07).
+PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
+    _P("n_seeds", 600, 20, 5000, integer=True, doc="seeds inserted (paper: 1000)"),
+    _P("seed_spheres", 11, 1, 25, integer=True, doc="matrix sphere stations per seed"),
+    _P("seed_rows", 1, 1, 2, integer=True, doc="spheres per station (2: width != thickness)"),
+    _P("seed_length", 9.4e-3, 8.0e-3, 11.0e-3, doc="matrix length (m)"),
+    _P("seed_width", 2.5e-3, 2.0e-3, 3.0e-3, doc="matrix width (m)"),
+    _P("seed_thickness", 2.0e-3, 1.6e-3, 2.5e-3, doc="matrix thickness (m)"),
+    _P("mix_broken_breast", 0.1, 0.0, 1.0, doc="number fraction, broken breast"),
+    _P("mix_bud1", 0.3, 0.0, 1.0, doc="number fraction, bud 1 mm"),
+    _P("mix_bud2", 0.4, 0.0, 1.0, doc="number fraction, bud 2 mm"),
+    _P("mix_bud3", 0.2, 0.0, 1.0, doc="number fraction, bud 3 mm"),
+    _P("seed_density", 1060.0, 900.0, 1300.0, doc="kg/m^3 (Table 1)"),
+    _P("seed_shear_modulus", 2.16e6, 2.0e6, 1.08e8,
+       doc="Pa (Table 1: 1.08e8; LIGGGHTS needs E >= 5e6)"),
+    _P("seed_poisson", 0.25, 0.1, 0.45),
+    _P("wall_shear_modulus", 4.7e6, 2.1e6, 2.35e8, doc="Pa, plexiglass (Table 1: 2.35e8)"),
+    _P("wall_poisson", 0.23, 0.1, 0.45),
+    _P("e_seed_seed", 0.46, 0.1, 0.9, doc="restitution seed-seed"),
+    _P("e_seed_wall", 0.5, 0.1, 0.9, doc="restitution seed-plexiglass"),
+    _P("e_seed_floor", 0.5, 0.1, 0.9, doc="restitution seed-floor"),
+    _P("mu_seed_seed", 0.56, 0.1, 1.0, doc="static friction seed-seed"),
+    _P("mu_seed_wall", 0.24, 0.1, 1.0, doc="static friction seed-plexiglass"),
+    _P("mu_seed_floor", 0.24, 0.1, 1.0, doc="static friction seed-floor"),
+    _P("rr_seed_seed", 0.07, 0.0, 0.3, doc="rolling friction seed-seed"),
+    _P("rr_seed_wall", 0.22, 0.0, 0.3, doc="rolling friction seed-plexiglass"),
+    _P("rr_seed_floor", 0.22, 0.0, 0.3, doc="rolling friction seed-floor"),
+    _P("rolling_model", "epsd2", choices=("epsd2", "cdt", "epsd")),
+    _P("rolling_damping", 0.3, 0.0, 1.0, doc="epsd only: coefficientRollingViscousDamping"),
+    _P("cohesion_energy", 0.0, 0.0, 1.0e5, doc="SJKR cohesion energy density seed-seed J/m^3"),
+    _P("cohesion_energy_wall", 0.0, 0.0, 1.0e5, doc="SJKR cohesion seed-wall/floor J/m^3"),
+    _P("insertion_rate", 1500.0, 100.0, 20000.0, doc="seeds per second"),
+    _P("insertion_velocity", 1.0, 0.0, 3.0, doc="downward insertion speed m/s"),
+    _P("baffle_speed", 1.0, 0.01, 2.0, doc="baffle lifting speed m/s"),
+    _P("box_depth_seeds", 3.0, 1.5, 8.0, doc="box depth in matrix lengths"),
+    _P("fill_aspect", 1.0, 0.4, 2.5, doc="bed height / box length"),
+    _P("dt_fraction", 0.1, 0.02, 0.15, doc="time step / Hertz contact time (0.2 blows up)"),
+    _P("ke_vrms", 0.01, 0.001, 0.1, doc="stop when sqrt(2 KE / M) < this (m/s)"),
+    _P("check_interval", 0.02, 0.005, 0.2, doc="s between KE checks"),
+    _P("settle_max_time", 1.0, 0.1, 5.0, doc="cap of the settling stage (s)"),
+    _P("min_collapse_time", 0.3, 0.0, 2.0, doc="s after the lift before KE checks"),
+    _P("collapse_max_time", 1.5, 0.1, 5.0, doc="cap of the collapse stage (s)"),
+    _P("neighbor_skin", 0.5e-3, 0.1e-3, 2.0e-3, doc="neighbour list skin (m)"),
+    _P("dump_interval", 0.05, 0.001, 1.0, doc="s between dump frames"),
+    _P("vtk_output", "no", choices=("no", "yes")),
+    _P("replicate", 0, 0, 99, integer=True, doc="random replicate index (insertion seeds)"),
+)}
+
+STATE_KEYS = {s: f"mix_{s}" for s in STATES}
+
+#: Measured presets (docs/stacking.md): overrides of the defaults. "default" is the
+#: defaults themselves (600 seeds x 11 stations, G = Table 1 / 50, ~2 min of one core);
+#: "quick" is a 150-seed smoke run (~20 s) whose bed is too small for a meaningful angle.
+PRESETS: dict[str, dict[str, Value]] = {
+    "default": {},
+    "quick": {"n_seeds": 150, "seed_spheres": 7, "box_depth_seeds": 1.5,
+              "min_collapse_time": 0.15, "collapse_max_time": 0.6},
+    "paper_size": {"n_seeds": 1000},
+}
+
+
+@dataclass(frozen=True)
+class StackingPlan:
+    """Derived numbers of one stacking run."""
+
+    box: BoxDims
+    dt: float
+    contact_time: float
+    seed_mass: dict[str, float]
+    seed_volume: dict[str, float]
+    multiplicity: float
+    nspheres: dict[str, int]
+    counts: dict[str, int]
+    ke_threshold: float
+
+
+def _values(params: Mapping[str, Value]) -> dict[str, Value]:
+    unknown = set(params) - set(PARAMETERS)
+    if unknown:
+        raise RicecalError(f"stacking: unknown parameter(s) {', '.join(sorted(unknown))}")
+    out = {k: p.default for k, p in PARAMETERS.items()}
+    out.update(params)
+    return out
+
+
+def _youngs(g: float, nu: float) -> float:
+    return 2.0 * g * (1.0 + nu)
+
+
+def hertz_contact_time(m_eff: float, r_eff: float, e_eff: float, v: float) -> float:
+    """Duration of an elastic Hertz impact (s): 2.87 (m*^2 / (R* E*^2 v))^(1/5)."""
+    return 2.87 * (m_eff**2 / (r_eff * e_eff**2 * v)) ** 0.2
+
+
+def plan(params: Mapping[str, Value]) -> StackingPlan:
+    """Seed models, box size, time step and KE threshold for ``params``."""
+    v = _values(params)
+    dims = SeedDimensions(float(v["seed_length"]), float(v["seed_width"]),
+                          float(v["seed_thickness"]))
+    mix = BatchMix({s: float(v[k]) for s, k in STATE_KEYS.items()})
+    counts = mix.counts(int(v["n_seeds"]))
+    seeds = {s: build_seed(s, int(v["seed_spheres"]), int(v["seed_rows"]), dims) for s in counts}
+    rho = float(v["seed_density"])
+    vol = {s: metrics(m, rho, samples=200_000).volume for s, m in seeds.items()}
+    mass = {s: vol[s] * rho for s in seeds}
+    mean_vol = sum(vol[s] * counts[s] for s in counts) / sum(counts.values())
+    box = size_box(int(v["n_seeds"]), mean_vol, dims.length, float(v["box_depth_seeds"]),
+                   float(v["fill_aspect"]), insertion_height=2.0 * dims.length)
+    e_s = _youngs(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
+    e_w = _youngs(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
+    nu_s, nu_w = float(v["seed_poisson"]), float(v["wall_poisson"])
+    e_ss = 1.0 / (2 * (1 - nu_s**2) / e_s)
+    e_sw = 1.0 / ((1 - nu_s**2) / e_s + (1 - nu_w**2) / e_w)
+    r_max = max(float(m.radii.max()) for m in seeds.values())
+    m_min = min(mass.values())
+    v_imp = math.sqrt(float(v["insertion_velocity"]) ** 2 + 2 * G * box.wall_height)
+    # overlapping spheres press in parallel: n springs = modulus x n for the contact time
+    n_par = max(contact_multiplicity(m) for m in seeds.values())
+    t_c = min(hertz_contact_time(m_min / 2, r_max / 2, n_par * e_ss, v_imp),
+              hertz_contact_time(m_min, r_max, n_par * e_sw, v_imp))
+    total_mass = sum(mass[s] * counts[s] for s in counts)
+    ke_thr = 0.5 * total_mass * float(v["ke_vrms"]) ** 2
+    return StackingPlan(box, float(v["dt_fraction"]) * t_c, t_c, mass, vol, n_par,
+                        {s: m.n_spheres for s, m in seeds.items()}, counts, ke_thr)
+
+
+def _steps(seconds: float, dt: float) -> int:
+    return max(1, math.ceil(seconds / dt))
+
+
+def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
+    """``setup.in``: LIGGGHTS variables the deck uses (derived, not user text)."""
+    v = _values(params)
+    b, dt = p.box, p.dt
+    margin = 0.01
+    check = _steps(float(v["check_interval"]), dt)
+    n = int(v["n_seeds"])
+    extrude = 1.3 * float(v["seed_length"]) + 3.0e-3
+    # insertion slab thickness = extrude length; one batch per slab traversal
+    vel = max(float(v["insertion_velocity"]), 0.2)
+    ins_every = _steps(extrude / vel, dt)
+    fall = math.sqrt(2 * b.wall_height / G)
+    ins_time = n / float(v["insertion_rate"]) + ins_every * dt + fall
+    lift_time = (b.wall_height + 0.005) / float(v["baffle_speed"])
+    e_s = _youngs(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
+    e_w = _youngs(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
+    rows = {
+        "xlo": -margin, "xhi": b.total_length + margin,
+        "ylo": -margin, "yhi": b.depth + margin,
+        "zlo": -margin, "zhi": 2 * b.wall_height + 0.02,
+        "skin": float(v["neighbor_skin"]),
+        "E_seed": e_s, "E_wall": e_w,
+        "dt": dt,
+        "ins_every": ins_every, "ins_extrude": extrude,
+        "ins_seed": prime_seed("stacking", "insert", int(v["replicate"])),
+        "ins_steps": _steps(ins_time, dt),
+        "check_steps": check,
+        "settle_checks": max(1, math.ceil(float(v["settle_max_time"]) / (check * dt))),
+        "lift_steps": _steps(lift_time, dt),
+        "min_collapse_steps": _steps(float(v["min_collapse_time"]), dt),
+        "collapse_checks": max(1, math.ceil(float(v["collapse_max_time"]) / (check * dt))),
+        "ke_threshold": p.ke_threshold,
+        "thermo_every": check,
+        "dump_every": _steps(float(v["dump_interval"]), dt),
+    }
+    lines = ["# written by ricecal.physical.stacking (derived numbers)"]
+    for k, val in rows.items():
+        lines.append(f"variable {k} equal {val:.9g}" if isinstance(val, float)
+                     else f"variable {k} equal {val}")
+    return "\n".join(lines) + "\n"
+
+
+def seeds_text(params: Mapping[str, Value], p: StackingPlan) -> str:
+    """``seeds.in``: one multisphere template per state present and the number mix."""
+    v = _values(params)
+    lines = ["# written by ricecal.physical.stacking: templates and number-based mix"]
+    ids = []
+    for i, state in enumerate(p.counts, start=1):
+        seed = prime_seed("stacking", "template", state, int(v["replicate"]))
+        lines.append(
+            f"fix pts{i} all particletemplate/multisphere {seed} atom_type 1 density constant "
+            f"{float(v['seed_density']):.6g} nspheres {p.nspheres[state]} ntry 200000 "
+            f"spheres file seed_{state}.txt scale 1.0 type {i}"
+        )
+        ids.append(f"pts{i} {p.counts[state] / sum(p.counts.values()):.6f}")
+    seed = prime_seed("stacking", "distribution", int(v["replicate"]))
+    lines.append(f"fix pdd all particledistribution/discrete/numberbased {seed} {len(ids)} "
+                 + " ".join(ids))
+    return "\n".join(lines) + "\n"
+
+
+class StackingTest:
+    """The stacking (angle of repose) test, following :class:`PhysicalTest`."""
+
+    name = "stacking"
+    template = "stacking.in.j2"
+    engine: Engine = "liggghts"
+
+    def parameters(self) -> Mapping[str, Parameter]:
+        return PARAMETERS
+
+    def prepare(self, params: Mapping[str, Value], run_dir: Path) -> None:
+        run_dir = Path(run_dir)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        v = _values(params)
+        p = plan(v)
+        for name, mesh in build_stacking_box(p.box).items():
+            write_stl(mesh, run_dir / f"{name}.stl")
+        dims = SeedDimensions(float(v["seed_length"]), float(v["seed_width"]),
+                              float(v["seed_thickness"]))
+        for state in p.counts:
+            seed = build_seed(state, int(v["seed_spheres"]), int(v["seed_rows"]), dims)
+            write_sphere_table(seed, run_dir / f"seed_{state}.txt")
+            write_parts(seed, run_dir / f"seed_{state}.json")
+        (run_dir / "setup.in").write_text(setup_text(v, p))
+        (run_dir / "seeds.in").write_text(seeds_text(v, p))
+        if v["vtk_output"] == "yes":
+            (run_dir / "post").mkdir(exist_ok=True)
+        info = {
+            "box": p.box.__dict__, "dt": p.dt, "contact_time": p.contact_time,
+            "multiplicity": p.multiplicity,
+            "counts": p.counts, "nspheres": p.nspheres, "seed_mass": p.seed_mass,
+            "ke_threshold": p.ke_threshold,
+        }
+        (run_dir / "stacking_plan.json").write_text(json.dumps(info, indent=1) + "\n")
+
+    def responses(self, run_dir: Path) -> dict[str, float]:
+        return stacking_responses(Path(run_dir))
+
+
+def body_table(atoms) -> tuple[np.ndarray, np.ndarray]:
+    """Sphere positions ``(n, 3)`` and radii from a dump frame's atoms table."""
+    for col in ("x", "y", "z", "radius"):
+        if col not in atoms:
+            raise RicecalError(f"stacking dump: column {col!r} missing")
+    return atoms[["x", "y", "z"]].to_numpy(float), atoms["radius"].to_numpy(float)
+
+
+def stacking_responses(run_dir: Path) -> dict[str, float]:
+    """Angle of repose and run checks from ``final.dump`` of a finished run.
+
+    ``outflow`` is the fraction of spheres right of the baffle plane; ``mix_error`` the
+    largest deviation of the inserted state fractions from the requested ones (LIGGGHTS'
+    number-based distribution drifts at high insertion rates); a run whose bed
+    jammed (no straight slope) raises RicecalError naming the outflow.
+    """
+    from ricecal.angle import from_particles
+    from ricecal.parse.dump import read_last_frame
+
+    final = run_dir / "final.dump"
+    if not final.is_file():
+        raise RicecalError(f"{final}: missing (run did not finish)")
+    plan_file = run_dir / "stacking_plan.json"
+    info = json.loads(plan_file.read_text())
+    frame = read_last_frame(final)
+    pos, rad = body_table(frame.atoms)
+    box = info["box"]
+    # only the pile between the walls, away from them by one seed thickness
+    margin = 2.0e-3
+    outflow = float(np.mean(pos[:, 0] > box["length"]))
+    try:
+        result = from_particles(pos, rad, axis="x", up="z",
+                                depth_range=(margin, box["depth"] - margin))
+    except RicecalError as error:
+        raise RicecalError(f"{final}: no angle ({error}); {outflow:.0%} of the spheres "
+                           "left the box: the bed jammed") from None
+    settled = run_dir / "settled.dump"
+    n_settled = len(read_last_frame(settled).atoms) if settled.is_file() else len(rad)
+    toe = float((pos[:, 0] + rad).max())
+    # state mix actually inserted, told apart by sphere count when the counts are unique
+    mix_error = float("nan")
+    nsph = info["nspheres"]
+    if "mol" in frame.atoms and len(set(nsph.values())) == len(nsph):
+        sizes = frame.atoms.groupby("mol").size()
+        want = {s: n / sum(info["counts"].values()) for s, n in info["counts"].items()}
+        got = {s: float((sizes == k).mean()) for s, k in nsph.items()}
+        mix_error = max(abs(got[s] - want[s]) for s in want)
+    return {
+        "angle": float(result.angle_deg),
+        "angle_residual": float(result.residual),
+        "outflow": outflow,
+        "spheres": float(len(rad)),
+        "spheres_lost": float(n_settled - len(rad)),
+        "toe_clearance": float(box["length"] + box["run_out"] - toe),
+        "mix_error": mix_error,
+    }

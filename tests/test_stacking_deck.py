@@ -1,0 +1,149 @@
+"""One small real LIGGGHTS run of the stacking deck (60 seeds), checked for physics."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from ricecal.errors import RicecalError
+from ricecal.parse.dump import read_last_frame
+from ricecal.physical.stacking import PARAMETERS, StackingTest, plan
+from ricecal.render import render_deck
+from ricecal.seed import build_seed
+
+SMALL = {
+    "n_seeds": 60,
+    "box_depth_seeds": 1.5,
+    "seed_shear_modulus": 2.16e6,
+    "wall_shear_modulus": 4.7e6,
+    "insertion_rate": 3000.0,
+    "settle_max_time": 0.6,
+    "collapse_max_time": 0.6,
+}
+
+
+def test_parameters_declare_defaults_inside_their_ranges() -> None:
+    for name, p in PARAMETERS.items():
+        if p.choices:
+            assert p.default in p.choices, name
+        else:
+            assert p.low <= p.default <= p.high, name
+
+
+def test_unknown_parameter_is_refused() -> None:
+    with pytest.raises(RicecalError, match="unknown"):
+        plan({"n_seed": 10})
+
+
+def test_time_step_is_a_fraction_of_the_hertz_contact_time() -> None:
+    # independent Hertz estimate for two bud1 seeds meeting at the impact speed
+    p = plan({"n_seeds": 100, "seed_spheres": 7, "seed_shear_modulus": 1.08e7,
+              "wall_shear_modulus": 2.35e7})
+    g, nu = 1.08e7, 0.25
+    e_star = 2 * g * (1 + nu) / (2 * (1 - nu**2))
+    m = min(p.seed_mass.values()) / 2
+    v = np.sqrt(1.0 + 2 * 9.81 * p.box.wall_height)
+    r = 0.5 * np.sqrt(2.5e-3 * 2.0e-3) / 2  # largest sphere radius, halved (R*)
+    # parallel springs: the largest (r_i + r_j) / d_ij of neighbouring matrix spheres
+    seed = build_seed("bud1", 7)
+    x, rad = seed.centers[~seed.is_bud, 0], seed.radii[~seed.is_bud]
+    n_par = ((rad[1:] + rad[:-1]) / np.diff(x)).max()
+    t_c = 2.87 * (m**2 / (r * (n_par * e_star) ** 2 * v)) ** 0.2
+    assert p.contact_time == pytest.approx(t_c, rel=1e-6)
+    assert p.dt == pytest.approx(0.1 * t_c, rel=1e-6)
+
+
+def test_prepare_writes_only_files_the_deck_names(tmp_path) -> None:
+    test = StackingTest()
+    test.prepare(SMALL, tmp_path)
+    deck = render_deck(test.template, {k: p.default for k, p in PARAMETERS.items()} | SMALL,
+                       PARAMETERS)
+    for name in ("floor.stl", "walls.stl", "baffle.stl", "insertion.stl", "setup.in",
+                 "seeds.in"):
+        assert (tmp_path / name).is_file()
+        assert name in deck
+    for state in ("broken_breast", "bud1", "bud2", "bud3"):
+        assert f"seed_{state}.txt" in (tmp_path / "seeds.in").read_text()
+        assert (tmp_path / f"seed_{state}.txt").is_file()
+    assert "/" not in "".join(line.split("file ")[1].split()[0]
+                              for line in deck.splitlines() if " file " in line)
+
+
+@pytest.mark.liggghts
+@pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
+def test_small_stacking_run_settles_inside_the_box(tmp_path) -> None:
+    test = StackingTest()
+    params = {k: p.default for k, p in PARAMETERS.items()} | SMALL
+    test.prepare(params, tmp_path)
+    (tmp_path / "in.stacking").write_text(render_deck(test.template, params, PARAMETERS))
+    proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
+                          cwd=tmp_path, capture_output=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    info = json.loads((tmp_path / "stacking_plan.json").read_text())
+    box = info["box"]
+    settled = read_last_frame(tmp_path / "settled.dump").atoms
+    final = read_last_frame(tmp_path / "final.dump").atoms
+    # all 60 seeds inserted, each body with the sphere count of one of the templates
+    assert settled["mol"].nunique() == 60
+    sizes = set(final.groupby("mol").size())
+    assert sizes <= set(info["nspheres"].values())
+    # none lost during the collapse: same bodies, same spheres (mass is per template)
+    assert final["mol"].nunique() == 60 and len(final) == len(settled)
+    assert sorted(final["id"]) == sorted(settled["id"])
+    # pile inside the channel, on the floor, below the wall tops (1 % tolerance)
+    x, y, z, r = (final[c].to_numpy() for c in ("x", "y", "z", "radius"))
+    tol = 0.01 * box["depth"]
+    assert (x - r).min() > -tol and (x + r).max() < box["length"] + box["run_out"] + tol
+    assert (y - r).min() > -tol and (y + r).max() < box["depth"] + tol
+    assert (z - r).min() > -tol and (z + r).max() < box["wall_height"]
+    # at rest: the KE log ends below the threshold, and almost all spheres are slow
+    ke = np.loadtxt(tmp_path / "ke.txt", ndmin=2)
+    assert ke[-1, 2] < info["ke_threshold"]
+    speed = np.linalg.norm(final[["vx", "vy", "vz"]].to_numpy(), axis=1)
+    assert np.quantile(speed, 0.9) < 0.01
+    # seeds left the box through the opened side: something lies right of the baffle
+    assert (x > box["length"]).any()
+    # the state mix came out as asked (sphere counts 12/13/15/17 tell the states apart)
+    counts = final.groupby("mol").size().value_counts()
+    assert counts.get(15, 0) >= counts.get(12, 0)  # bud2 (40 %) more often than bb (10 %)
+
+
+def _write_dump(path, pos: np.ndarray, radius: float) -> None:
+    lines = ["ITEM: TIMESTEP", "100", "ITEM: NUMBER OF ATOMS", str(len(pos)),
+             "ITEM: BOX BOUNDS ff ff ff", "-0.01 0.2", "-0.01 0.05", "-0.01 0.1",
+             "ITEM: ATOMS id type mol x y z radius vx vy vz"]
+    for i, (x, y, z) in enumerate(pos, start=1):
+        lines.append(f"{i} 1 {(i - 1) // 4 + 1} {x:.6e} {y:.6e} {z:.6e} {radius} 0 0 0")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_responses_measure_a_known_wedge(tmp_path) -> None:
+    """Spheres filling a 35-degree wedge (flat top, then the slope) give 35 degrees."""
+    r, lx, depth, top = 0.5e-3, 0.03, 0.02, 0.03
+    slope = math.tan(math.radians(35.0))
+    g = np.arange(r, 0.12, 2 * r)
+    xs, ys, zs = np.meshgrid(g, np.arange(r, depth, 2 * r), g, indexing="ij")
+    pts = np.column_stack([xs.ravel(), ys.ravel(), zs.ravel()])
+    x0 = 0.01
+    height = np.where(pts[:, 0] < x0, top, top - (pts[:, 0] - x0) * slope)
+    pts = pts[pts[:, 2] + r <= height]
+    _write_dump(tmp_path / "final.dump", pts, r)
+    _write_dump(tmp_path / "settled.dump", pts, r)
+    plan_info = {"box": {"length": lx, "depth": depth, "run_out": 0.1},
+                 "counts": {"bud1": len(pts) // 4}, "nspheres": {"bud1": 4}}
+    (tmp_path / "stacking_plan.json").write_text(json.dumps(plan_info))
+    out = StackingTest().responses(tmp_path)
+    assert out["angle"] == pytest.approx(35.0, abs=1.5)
+    assert out["spheres_lost"] == 0
+    assert out["outflow"] == pytest.approx(float(np.mean(pts[:, 0] > lx)))
+    assert out["toe_clearance"] == pytest.approx(lx + 0.1 - (pts[:, 0].max() + r))
+
+
+def test_responses_name_a_missing_run(tmp_path) -> None:
+    with pytest.raises(RicecalError, match="final.dump"):
+        StackingTest().responses(tmp_path)
