@@ -45,7 +45,7 @@ def main(path: Path, base: dict) -> None:
         changed = {k: v for k, v in r["params"].items() if base.get(k) != v}
         t1, t2 = sim_time(r.get("marks", []))
         run = path.parent / r["case"]
-        angle = f"{r['angle']:.1f}" if "angle" in r else "jammed"
+        angle = f"{r['angle_deg']:.1f}" if "angle_deg" in r else "jammed"
         rms = f"{r['angle_residual'] * 1e3:.2f}" if "angle_residual" in r else "-"
         from ricecal.parse.dump import read_last_frame
 

@@ -107,6 +107,10 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
                          "tolerance": spec.verify.tolerance, "run_dirs": verify.run_dirs},
         "solution": surface.solution.to_dict(),
         "surface_ranges": {n: list(r) for n, r in ranges.items()},
+        "surface_model": surface.model_note,
+        "surface_fit": {"r2": surface.reduced.r2, "r2_adj": surface.reduced.r2_adj,
+                        "r2_pred": surface.reduced.r2_pred,
+                        "lack_of_fit": surface.reduced.lack_of_fit},
         "screen": None if screen is None else {
             "chosen": screen.chosen,
             "effects": screen.effects.to_dict("records"),
@@ -119,6 +123,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         "refine": None if refine is None else {"factor": refine.factor,
                                                 "history": refine.history},
         "paper": {**spec.paper, **case.paper},
+        "dropped_runs": ctx.dropped,
         "runs": len(run_dirs),
         "executed": sum(r.executed for r in ctx.runs),
         "run_dirs": run_dirs,

@@ -58,6 +58,10 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
         f"Solve: {record['solution']['message']}",
         "",
     ]
+    if record.get("dropped_runs"):
+        lines += ["Runs that finished but gave no measurable response (left out of the fits):",
+                  ""] + [f"- {d['stage']} run {d['run']}: {d['message']}"
+                         for d in record["dropped_runs"]] + [""]
     if record["screen"]:
         effects = pd.DataFrame(record["screen"]["effects"])
         keep = [c for c in ("factor", "effect", "contribution", "t", "p", "significant")
@@ -75,7 +79,8 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
                   f"steps along {record['refine']['factor']}:", "",
                   _table(pd.DataFrame(record["refine"]["history"])), ""]
     lines += ["## Response surface", "",
-              f"Ranges (coded -1..+1): {record['surface_ranges']}.", "", "```",
+              f"Ranges (coded -1..+1): {record['surface_ranges']}. Model solved: "
+              f"{record['surface_model']}.", "", "```",
               (case_dir / "surface" / "anova.txt").read_text().rstrip(), "```", ""]
     images = sorted((case_dir / "surface").glob("*.png")) + [Path(p) for p in record["artifacts"]]
     lines += ["## Figures", ""] + [f"![{p.stem}]({_relative(p, case_dir)})" for p in images]

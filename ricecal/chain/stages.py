@@ -33,6 +33,10 @@ from ricecal.rsm import plots
 from ricecal.rsm.report import anova_text
 from ricecal.spec import FactorSpec, RunSettings
 
+#: A stage goes on without runs whose response could not be measured (e.g. no straight slope
+#: in a pile), up to this fraction of its runs; they are listed in the report.
+MAX_UNMEASURED = 0.25
+
 
 @dataclass
 class StageContext:
@@ -48,10 +52,13 @@ class StageContext:
     scheduler: str | None = None
     progress: bool = True
     runs: list[CampaignResult] = field(default_factory=list)
+    dropped: list[dict] = field(default_factory=list)
 
     def execute(self, stage: str, points: pd.DataFrame, factors: list[str], replicates: int = 1,
                 fixed: Mapping[str, Value] | None = None) -> pd.DataFrame:
-        """Run the points (natural factor columns) of one stage; return its ledger."""
+        """Run the points (natural factor columns) of one stage; return the ledger rows that
+        gave responses (runs that finished but could not be measured are dropped, up to
+        ``MAX_UNMEASURED`` of the stage, and remembered in ``dropped``)."""
         base = {**self.base, **(fixed or {})}
         table = build_table(self.test, base, points, factors, None, replicates,
                             seed_key=(stage,))
@@ -62,12 +69,19 @@ class StageContext:
                                progress=self.progress, label=f"{self.case_dir.name}/{stage}",
                                runs_dir=self.case_dir / "runs")
         self.runs.append(result)
-        if not result.missing.empty:
-            first = result.missing.iloc[0]
+        missing = result.missing
+        unmeasured = missing[missing["status"] == "parse_error"]
+        fatal = missing[missing["status"] != "parse_error"]
+        if not fatal.empty or len(unmeasured) > MAX_UNMEASURED * len(table):
+            first = (fatal if not fatal.empty else missing).iloc[0]
             raise RicecalError(
-                f"{result.out_dir / 'ledger.csv'}: {len(result.missing)} of {len(table)} "
+                f"{result.out_dir / 'ledger.csv'}: {len(missing)} of {len(table)} "
                 f"{stage} runs failed; finished runs are kept (run {first['run']}: "
                 f"{first['status']}: {first['message']} [{first['run_dir']}])")
+        for row in unmeasured.to_dict("records"):
+            self.dropped.append({"stage": stage, "run": row["run"], "run_dir": row["run_dir"],
+                                 "message": row["message"]})
+        return result.ledger[result.ledger["status"] == "ok"].reset_index(drop=True)
         return result.ledger
 
 
@@ -138,8 +152,9 @@ def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> A
     ledger = ctx.execute("ascent", points, screen.chosen, stage.replicates)
     by_step = ledger.groupby("point")[ctx.response].mean().sort_index()
     index = doe.ascent_stop(by_step.to_numpy(), maximize=maximize, target=ctx.target)
-    best = {n: float(points.iloc[index][n]) for n in screen.chosen}
-    path = path.assign(response=by_step.to_numpy())
+    best_point = int(by_step.index[index]) - 1
+    best = {n: float(points.iloc[best_point][n]) for n in screen.chosen}
+    path = path.assign(response=[by_step.get(k + 1, float("nan")) for k in range(len(path))])
     write_csv_atomic(ctx.case_dir / "ascent" / "path.csv", path)
     return AscentResult(path, best, float(by_step.iloc[index]), path.attrs["delta_natural"])
 
@@ -178,6 +193,7 @@ class SurfaceResult:
     reduced: rsm.FitResult
     solution: rsm.Solution
     data: pd.DataFrame
+    model_note: str = ""
 
 
 def run_surface(ctx: StageContext, stage: SurfaceStage,
@@ -191,6 +207,13 @@ def run_surface(ctx: StageContext, stage: SurfaceStage,
     full = rsm.fit(data, ctx.response, list(ranges), model=stage.model, ranges=ranges)
     reduced = full if stage.reduce == "none" else rsm.reduce(full, alpha=stage.alpha,
                                                              method=stage.reduce)
+    note = f"reduced ({stage.reduce}, alpha {stage.alpha})"
+    if stage.reduce == "none":
+        note = "full (no reduction asked)"
+    elif not reduced.term_names:
+        reduced = full
+        note = (f"full: the reduction at alpha {stage.alpha} left no term, i.e. nothing in this "
+                "design region moves the response beyond its scatter")
     reference = None
     if stage.reference:
         reference = {n: float(stage.reference[n]) for n in ranges if n in stage.reference}
@@ -204,7 +227,7 @@ def run_surface(ctx: StageContext, stage: SurfaceStage,
     plots.all_plots(reduced, folder)
     if len(ranges) >= 2:
         plots.solution_plot(reduced, solution, folder / "solution.png")
-    return SurfaceResult(ranges, full, reduced, solution, data)
+    return SurfaceResult(ranges, full, reduced, solution, data, note)
 
 
 @dataclass

@@ -73,10 +73,17 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("neighbor_skin", 0.5e-3, 0.1e-3, 2.0e-3, doc="neighbour list skin (m)"),
     _P("dump_interval", 0.05, 0.001, 1.0, doc="s between dump frames"),
     _P("vtk_output", "no", choices=("no", "yes")),
-    _P("replicate", 0, 0, 99, integer=True, doc="random replicate index (insertion seeds)"),
+    _P("random_seed", 0, 0, 2**31 - 1, integer=True,
+       doc="draws the insertion/template random seeds (campaigns give each run its own)"),
 )}
 
 STATE_KEYS = {s: f"mix_{s}" for s in STATES}
+
+#: A bed that stays standing when the baffle is lifted (few spheres leave the box and no
+#: straight slope forms) has a vertical face: its angle is reported as 90 degrees with
+#: ``jammed`` = 1, so a design still gets a number (the steepest possible pile).
+JAMMED_ANGLE = 90.0
+JAMMED_OUTFLOW = 0.08
 
 #: Measured presets (docs/stacking.md): overrides of the defaults. "default" is the
 #: defaults themselves (600 seeds x 11 stations, G = Table 1 / 50, ~2 min of one core);
@@ -182,7 +189,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
         "E_seed": e_s, "E_wall": e_w,
         "dt": dt,
         "ins_every": ins_every, "ins_extrude": extrude,
-        "ins_seed": prime_seed("stacking", "insert", int(v["replicate"])),
+        "ins_seed": prime_seed("stacking", "insert", int(v["random_seed"])),
         "ins_steps": _steps(ins_time, dt),
         "check_steps": check,
         "settle_checks": max(1, math.ceil(float(v["settle_max_time"]) / (check * dt))),
@@ -206,14 +213,14 @@ def seeds_text(params: Mapping[str, Value], p: StackingPlan) -> str:
     lines = ["# written by ricecal.physical.stacking: templates and number-based mix"]
     ids = []
     for i, state in enumerate(p.counts, start=1):
-        seed = prime_seed("stacking", "template", state, int(v["replicate"]))
+        seed = prime_seed("stacking", "template", state, int(v["random_seed"]))
         lines.append(
             f"fix pts{i} all particletemplate/multisphere {seed} atom_type 1 density constant "
             f"{float(v['seed_density']):.6g} nspheres {p.nspheres[state]} ntry 200000 "
             f"spheres file seed_{state}.txt scale 1.0 type {i}"
         )
         ids.append(f"pts{i} {p.counts[state] / sum(p.counts.values()):.6f}")
-    seed = prime_seed("stacking", "distribution", int(v["replicate"]))
+    seed = prime_seed("stacking", "distribution", int(v["random_seed"]))
     lines.append(f"fix pdd all particledistribution/discrete/numberbased {seed} {len(ids)} "
                  + " ".join(ids))
     return "\n".join(lines) + "\n"
@@ -272,7 +279,8 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     ``outflow`` is the fraction of spheres right of the baffle plane; ``mix_error`` the
     largest deviation of the inserted state fractions from the requested ones (LIGGGHTS'
     number-based distribution drifts at high insertion rates); a run whose bed
-    jammed (no straight slope) raises RicecalError naming the outflow.
+    jammed (no straight slope, under 8 % of the spheres out of the box) reports 90 degrees and
+    ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError.
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
@@ -292,8 +300,10 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         result = from_particles(pos, rad, axis="x", up="z",
                                 depth_range=(margin, box["depth"] - margin))
     except RicecalError as error:
-        raise RicecalError(f"{final}: no angle ({error}); {outflow:.0%} of the spheres "
-                           "left the box: the bed jammed") from None
+        if outflow > JAMMED_OUTFLOW:
+            raise RicecalError(f"{final}: no angle ({error}); {outflow:.0%} of the spheres "
+                               "left the box") from None
+        result = None  # jammed: the face stayed standing when the baffle was lifted
     settled = run_dir / "settled.dump"
     n_settled = len(read_last_frame(settled).atoms) if settled.is_file() else len(rad)
     toe = float((pos[:, 0] + rad).max())
@@ -306,8 +316,9 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         got = {s: float((sizes == k).mean()) for s, k in nsph.items()}
         mix_error = max(abs(got[s] - want[s]) for s in want)
     return {
-        "angle": float(result.angle_deg),
-        "angle_residual": float(result.residual),
+        "angle_deg": JAMMED_ANGLE if result is None else float(result.angle_deg),
+        "jammed": float(result is None),
+        "angle_residual": float("nan") if result is None else float(result.residual),
         "outflow": outflow,
         "spheres": float(len(rad)),
         "spheres_lost": float(n_settled - len(rad)),

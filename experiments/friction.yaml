@@ -1,0 +1,64 @@
+# Seed friction calibrated on the side-wall-collapse stacking test (paper: Tables 1, 3-5).
+# Run: make calibrate-friction   (or: ricecal calibrate experiments/friction.yaml [--quick])
+name: friction
+test: stacking
+response: angle_deg
+target_key: target_angle_deg
+target: 41.41
+target_source: "measured: mean of 3 stacking tests (paper)"
+output: results/friction
+# Model defaults (ricecal/physical/stacking.py; the study in docs/stacking.md): 600 seeds of
+# 11 sphere stations, G = 2.16e6 Pa (Table 1 / 50, for a 4.5x longer time step), Table 1
+# contact values, baffle lifted at 1 m/s, KE stop.
+fixed: {}
+quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (docs/stacking.md)
+  n_seeds: 150
+  seed_spheres: 7
+  box_depth_seeds: 1.5
+  min_collapse_time: 0.15
+  collapse_max_time: 0.6
+run: {timeout_s: 1800, retries: 1}
+# Plackett-Burman screen of the Table 1 contact parameters plus the seed-floor friction and
+# the surface moisture of sprouted seeds (cohesion). Seed-seed friction ranges sit below the
+# paper's 0.42-0.70: in this model the bed jams above ~0.45 (docs/stacking.md).
+screen:
+  factors:
+    mu_seed_seed: {low: 0.20, high: 0.45}
+    rr_seed_seed: {low: 0.02, high: 0.10}
+    e_seed_seed: {low: 0.30, high: 0.60}
+    mu_seed_wall: {low: 0.20, high: 0.50}
+    rr_seed_wall: {low: 0.05, high: 0.22}
+    e_seed_wall: {low: 0.30, high: 0.70}
+    mu_seed_floor: {low: 0.24, high: 0.60}
+    cohesion_energy: {low: 0.0, high: 5000.0}
+  design: {type: pb, runs: 12, seed: 11}
+  alpha: 0.10
+  max_factors: 2
+# Steepest ascent toward 41.41 deg on the kept factors, inside physical limits.
+ascent:
+  steps: 3
+  limits:
+    mu_seed_seed: {low: 0.10, high: 0.80}
+    rr_seed_seed: {low: 0.0, high: 0.20}
+    mu_seed_wall: {low: 0.10, high: 0.80}
+    mu_seed_floor: {low: 0.10, high: 0.80}
+    rr_seed_wall: {low: 0.0, high: 0.30}
+    e_seed_seed: {low: 0.10, high: 0.90}
+    e_seed_wall: {low: 0.10, high: 0.90}
+    cohesion_energy: {low: 0.0, high: 20000.0}
+# Rotatable CCD around the best ascent step, 3 replicated centre points (independent seeds).
+surface:
+  design: {type: ccd, center: 3, alpha: rotatable, seed: 3}
+  model: quadratic
+  alpha: 0.05
+  reduce: hierarchical
+  pick: center
+refine:
+  max_runs: 2
+  tolerance: 0.01
+verify:
+  replicates: 2
+  tolerance: 0.02
+paper:
+  mu_seed_seed: 0.644
+  rr_seed_seed: 0.062
