@@ -50,9 +50,9 @@ surface:
   pick: center
 # Placement scatter (+-0.02 mm blade jitter) gives a few % run-to-run spread near the
 # slip/break transition (occasional early breaks), so probes and verification average
-# several runs: the verification mean of 10 has a standard error of ~1.5 %.
+# several runs: the verification mean of 16 has a standard error of ~1.5 %.
 verify:
-  replicates: 10
+  replicates: 16
   tolerance: 0.03
 # The quadratic surface fits this two-mechanism response (slip vs break) only roughly, so the
 # solution is corrected with real runs along the strongest factor before verification.

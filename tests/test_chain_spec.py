@@ -35,7 +35,7 @@ def test_minimal_chain_is_valid(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("change", "message"), [
     (("target: 41.41\n", ""),
-     "(top level): give either 'target' or 'cases' (each with its own target)"),
+     "(top level): give either 'target', 'measured' or 'cases' (each with its own target)"),
     (("surface:\n", "ascent: {steps: 3}\nsurface:\n"),
      "(top level): 'ascent' needs a 'screen' to give it a direction"),
     (("target: 41.41", "target: forty"), "target: expected a number, got 'forty'"),

@@ -255,7 +255,8 @@ def run_refine(ctx: StageContext, stage: RefineStage, surface: SurfaceResult) ->
     slope of every surface factor with one probe each (a quarter half-range step, in the
     direction the model says closes the gap) unless ``factor`` is given, then take secant
     steps along the factor with the largest measured effect, kept inside its surface range.
-    Each probe is the mean of ``replicates`` runs; at most ``max_runs`` secant steps.
+    Each probe is the mean of ``replicates`` runs; at most ``max_runs`` secant steps. The
+    answer solves a straight line fitted through all probes along that factor.
     """
     fit = surface.reduced
     point = dict(zip(surface.solution.factors, surface.solution.point_natural.tolist(),
@@ -311,9 +312,19 @@ def run_refine(ctx: StageContext, stage: RefineStage, surface: SurfaceResult) ->
             break  # pinned at the range edge: the target is out of reach along this factor
         current = {**current, factor: x2}
         track.append((x2, probe(current, f"refine{k}")))
-    best = min(history, key=lambda h: abs(h[ctx.response] - ctx.target))
+    # The final point solves a straight line fitted through every probe on the line along
+    # `factor` (not the luckiest single probe: with run-to-run scatter that one is biased).
+    on_line = [h for h in history
+               if all(h[n] == point[n] for n in point if n != factor)]
+    xs = np.array([h[factor] for h in on_line])
+    ys = np.array([h[ctx.response] for h in on_line])
+    final = dict(current)
+    if len(set(xs.tolist())) >= 2:
+        slope, intercept = np.polyfit(xs, ys, 1)
+        if slope != 0:
+            final[factor] = float(np.clip((ctx.target - intercept) / slope, lo, hi))
     write_csv_atomic(ctx.case_dir / "refine.csv", pd.DataFrame(history))
-    return RefineResult(factor, {n: float(best[n]) for n in point}, history)
+    return RefineResult(factor, {n: float(v) for n, v in final.items()}, history)
 
 
 @dataclass

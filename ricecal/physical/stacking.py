@@ -264,6 +264,13 @@ class StackingTest:
     def responses(self, run_dir: Path) -> dict[str, float]:
         return stacking_responses(Path(run_dir))
 
+    def report_artifacts(self, run_dir: Path, dest: Path, target: float) -> list[Path]:
+        """The verification pile, rendered and annotated like the paper's Fig. 2(a)."""
+        try:
+            return [annotate_pile(Path(run_dir), Path(dest) / "pile.png")]
+        except RicecalError:
+            return []
+
 
 def body_table(atoms) -> tuple[np.ndarray, np.ndarray]:
     """Sphere positions ``(n, 3)`` and radii from a dump frame's atoms table."""
@@ -271,6 +278,37 @@ def body_table(atoms) -> tuple[np.ndarray, np.ndarray]:
         if col not in atoms:
             raise RicecalError(f"stacking dump: column {col!r} missing")
     return atoms[["x", "y", "z"]].to_numpy(float), atoms["radius"].to_numpy(float)
+
+
+def _in_depth(pos: np.ndarray, rad: np.ndarray,
+              depth_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    keep = (pos[:, 1] >= depth_range[0]) & (pos[:, 1] <= depth_range[1])
+    return pos[keep], rad[keep]
+
+
+def side_view_angle(pos: np.ndarray, rad: np.ndarray, depth_range: tuple[float, float]) -> float:
+    """The angle measured like the paper's photo: a rendered front view of the spheres
+    between the front and back margins, binarised and fitted (``ricecal.angle``)."""
+    from ricecal.angle import measure_image, render_side_view
+
+    pos, rad = _in_depth(pos, rad, depth_range)
+    try:
+        view = render_side_view(pos, rad, axis="x", up="z")
+        return float(measure_image(view.image, source="rendered pile").angle_deg)
+    except RicecalError:
+        return float("nan")
+
+
+def annotate_pile(run_dir: Path, out_png: Path) -> Path:
+    """Annotated rendered front view of a run's final pile (boundary, fitted line, angle)."""
+    from ricecal.angle import annotate, measure_image, render_side_view
+    from ricecal.parse.dump import read_last_frame
+
+    info = json.loads((run_dir / "stacking_plan.json").read_text())
+    pos, rad = body_table(read_last_frame(run_dir / "final.dump").atoms)
+    pos, rad = _in_depth(pos, rad, (2.0e-3, info["box"]["depth"] - 2.0e-3))
+    view = render_side_view(pos, rad, axis="x", up="z")
+    return annotate(view.image, measure_image(view.image, source=str(run_dir)), out_png)
 
 
 def stacking_responses(run_dir: Path) -> dict[str, float]:
@@ -304,6 +342,8 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
             raise RicecalError(f"{final}: no angle ({error}); {outflow:.0%} of the spheres "
                                "left the box") from None
         result = None  # jammed: the face stayed standing when the baffle was lifted
+    angle_image = side_view_angle(pos, rad, (margin, box["depth"] - margin)) \
+        if result is not None else float("nan")
     settled = run_dir / "settled.dump"
     n_settled = len(read_last_frame(settled).atoms) if settled.is_file() else len(rad)
     toe = float((pos[:, 0] + rad).max())
@@ -317,6 +357,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         mix_error = max(abs(got[s] - want[s]) for s in want)
     return {
         "angle_deg": JAMMED_ANGLE if result is None else float(result.angle_deg),
+        "angle_image_deg": angle_image,
         "jammed": float(result is None),
         "angle_residual": float("nan") if result is None else float(result.residual),
         "outflow": outflow,

@@ -1,0 +1,71 @@
+"""The calibration chains end to end with real LIGGGHTS runs (quick presets), as a user runs them.
+
+The records are checked against the run folders themselves: the verification figures are
+recomputed from the verification runs' own result files, the run count from the folders.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tests.conftest import ROOT
+
+pytestmark = [pytest.mark.liggghts, pytest.mark.slow]
+
+
+def _check_record(record: dict, out: Path, response: str, target_key: str, target: float) -> None:
+    assert record[target_key] == target
+    verification = record["verification"]
+    values = [json.loads((Path(d) / "result.json").read_text())["responses"][response]
+              for d in verification["run_dirs"]]
+    assert verification[response] == pytest.approx(np.mean(values))
+    assert verification["rel_error"] == pytest.approx(abs(np.mean(values) - target) / target)
+    finished = {str(p.parent) for p in (out / "runs").glob("*/result.json")}
+    assert set(record["run_dirs"]) <= finished
+    assert record["runs"] == len(record["run_dirs"])
+    for name, value in record["calibrated"].items():
+        lo, hi = record["surface_ranges"][name]
+        alpha = 2 ** (len(record["surface_ranges"]) / 4) if record["screen"] else 1.0
+        centre, half = (lo + hi) / 2, (hi - lo) / 2
+        assert centre - alpha * half - 1e-12 <= value <= centre + alpha * half + 1e-12
+    assert (out / "report.md").is_file()
+    assert (out / "surface" / "anova.txt").read_text().count("Source") == 2
+
+
+def test_friction_chain_quick(tmp_path: Path, cli) -> None:
+    out = tmp_path / "friction"
+    done = cli("calibrate", str(ROOT / "experiments" / "friction.yaml"), "--quick", "--out",
+               str(out), "--no-progress", timeout=1200)
+    assert done.returncode == 0, done.stderr[-2000:]
+    record = json.loads((out / "calibration.json").read_text())
+    _check_record(record, out, "angle_deg", "target_angle_deg", 41.41)
+    screen = pd.DataFrame(record["screen"]["effects"])
+    assert len(screen) == 8 and set(record["screen"]["chosen"]) <= set(screen["factor"])
+    assert set(record["calibrated"]) == set(record["screen"]["chosen"])
+    ledger = pd.read_csv(out / "screen" / "ledger.csv")
+    assert len(ledger) == 12  # the Plackett-Burman screen: 12 runs
+    assert (out / "pile.png").is_file()
+
+
+def test_bond_chain_quick_one_state(tmp_path: Path, cli) -> None:
+    spec = (ROOT / "experiments" / "bond.yaml").read_text()
+    start, end = spec.index("  bud:\n"), spec.index("fixed:\n  bond_radius")
+    spec = spec[:start] + spec[end:]  # broken breast only, to keep CI short
+    path = tmp_path / "bond.yaml"
+    path.write_text(spec)
+    out = tmp_path / "bond"
+    done = cli("calibrate", str(path), "--quick", "--out", str(out), "--no-progress",
+               timeout=1200)
+    assert done.returncode == 0, done.stderr[-2000:]
+    case = out / "broken_breast"
+    record = json.loads((case / "calibration.json").read_text())
+    _check_record(record, case, "peak_force_N", "target_force_N", 0.235)
+    assert len(pd.read_csv(case / "surface" / "ledger.csv")) == 27  # Box-Behnken, 3 centre
+    assert (case / "force_displacement.png").is_file()
+    assert record["sweeps"] and {s["factor"] for s in record["sweeps"]} == {
+        "sn", "st", "sigma_c", "tau_c", "bond_radius"}
