@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import os
 import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from ricecal.atomic import write_json_atomic
 from ricecal.errors import RicecalError
 
 STDBUF = shutil.which("stdbuf")
@@ -42,8 +44,37 @@ def _file_digest(path: Path) -> str:
     return digest.hexdigest()[:16]
 
 
+def _cache_file() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "ricecal" / "engine-identity.json"
+
+
 @functools.lru_cache(maxsize=8)
 def _liggghts_identity(path: str) -> str:
+    """The version line of ``liggghts -h`` (0.3 s to get), cached on disk per binary state."""
+    real = Path(path).resolve()
+    try:
+        stat = real.stat()
+    except OSError as error:
+        raise RicecalError(f"{path}: LIGGGHTS not found ({error.strerror})") from None
+    key = f"{real}:{stat.st_size}:{stat.st_mtime_ns}"
+    cache = _cache_file()
+    try:
+        known = json.loads(cache.read_text())
+    except (OSError, ValueError):
+        known = {}
+    if isinstance(known, dict) and isinstance(known.get(key), str):
+        return known[key]
+    identity = _ask_liggghts(path)
+    try:
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        write_json_atomic(cache, {**(known if isinstance(known, dict) else {}), key: identity})
+    except OSError:
+        pass  # an unwritable cache only costs the 0.3 s again
+    return identity
+
+
+def _ask_liggghts(path: str) -> str:
     try:
         out = subprocess.run([path, "-h"], capture_output=True, text=True, timeout=30).stdout
     except (OSError, subprocess.TimeoutExpired) as error:

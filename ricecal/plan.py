@@ -11,8 +11,6 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from ricecal import doe
-from ricecal.doe.coding import NATURAL_SUFFIX
 from ricecal.errors import RicecalError
 from ricecal.physical.base import Parameter, PhysicalTest, Value
 from ricecal.render import check_value
@@ -43,6 +41,9 @@ def design_points(design: DesignSpec, factors: Mapping[str, FactorSpec]) -> pd.D
         if seed is not None:
             table = table.sample(frac=1.0, random_state=seed)
         return table.reset_index(drop=True)
+    from ricecal import doe  # pyDOE3 and scipy: imported only for the designs that need them
+    from ricecal.doe.coding import NATURAL_SUFFIX
+
     if design.type == "pb":
         made = doe.plackett_burman(ranges, seed=seed, dummies=design.dummies, runs=design.runs,
                                    center=design.center)
