@@ -25,9 +25,12 @@ def _check_record(record: dict, out: Path, response: str, target_key: str, targe
               for d in verification["run_dirs"]]
     assert verification[response] == pytest.approx(np.mean(values))
     assert verification["rel_error"] == pytest.approx(abs(np.mean(values) - target) / target)
-    finished = {str(p.parent) for p in (out / "runs").glob("*/result.json")}
-    assert set(record["run_dirs"]) <= finished
+    ran = {str(p.parent) for p in (out / "runs").glob("*/*.json")
+           if p.name in ("result.json", "failure.json")}
+    assert set(record["run_dirs"]) <= ran
     assert record["runs"] == len(record["run_dirs"])
+    unmeasured = {d["run_dir"] for d in record["dropped_runs"]}
+    assert all((Path(d) / "failure.json").is_file() for d in unmeasured)
     for name, value in record["calibrated"].items():
         lo, hi = record["surface_ranges"][name]
         alpha = 2 ** (len(record["surface_ranges"]) / 4) if record["screen"] else 1.0
