@@ -141,7 +141,13 @@ def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> A
     """Walk from the screen centre along the steepest path toward the target; keep the step
     whose response is closest to it (stop rule of :func:`ricecal.doe.ascent_stop`)."""
     coefs = dict(zip(screen.effects["factor"], screen.effects["coef"], strict=True))
-    maximize = screen.mean_response < ctx.target
+    # Which way to go is decided by a run at the path's start (the screen centre), not by the
+    # screen's mean: the mean of a two-level screen can sit on the other side of the target
+    # (e.g. with jammed beds at 90 degrees among its runs).
+    start = pd.DataFrame([{**{n: (lo + hi) / 2 for n, (lo, hi) in screen.ranges.items()},
+                           "point_type": "step0"}])
+    centre = ctx.execute("ascent", start, screen.chosen, stage.replicates)
+    maximize = float(centre[ctx.response].astype(float).mean()) < ctx.target
     limits = {n: (float(f.low), float(f.high)) for n, f in stage.limits.items()}
     path = doe.steepest_ascent({n: coefs[n] for n in screen.chosen}, screen.ranges,
                                base_step=stage.base_step, n_steps=stage.steps, maximize=maximize,
