@@ -55,7 +55,8 @@ class StageContext:
     dropped: list[dict] = field(default_factory=list)
 
     def execute(self, stage: str, points: pd.DataFrame, factors: list[str], replicates: int = 1,
-                fixed: Mapping[str, Value] | None = None) -> pd.DataFrame:
+                fixed: Mapping[str, Value] | None = None,
+                max_unmeasured: float = MAX_UNMEASURED) -> pd.DataFrame:
         """Run the points (natural factor columns) of one stage; return the ledger rows that
         gave responses (runs that finished but could not be measured are dropped, up to
         ``MAX_UNMEASURED`` of the stage, and remembered in ``dropped``)."""
@@ -72,7 +73,7 @@ class StageContext:
         missing = result.missing
         unmeasured = missing[missing["status"] == "parse_error"]
         fatal = missing[missing["status"] != "parse_error"]
-        if not fatal.empty or len(unmeasured) > MAX_UNMEASURED * len(table):
+        if not fatal.empty or len(unmeasured) > max_unmeasured * len(table):
             first = (fatal if not fatal.empty else missing).iloc[0]
             raise RicecalError(
                 f"{result.out_dir / 'ledger.csv'}: {len(missing)} of {len(table)} "
@@ -146,8 +147,10 @@ def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> A
     # (e.g. with jammed beds at 90 degrees among its runs).
     start = pd.DataFrame([{**{n: (lo + hi) / 2 for n, (lo, hi) in screen.ranges.items()},
                            "point_type": "step0"}])
-    centre = ctx.execute("ascent", start, screen.chosen, stage.replicates)
-    maximize = float(centre[ctx.response].astype(float).mean()) < ctx.target
+    centre = ctx.execute("ascent", start, screen.chosen, stage.replicates, max_unmeasured=1.0)
+    start_response = (float(centre[ctx.response].astype(float).mean()) if len(centre)
+                      else screen.mean_response)  # unmeasurable start: the screen's mean
+    maximize = start_response < ctx.target
     limits = {n: (float(f.low), float(f.high)) for n, f in stage.limits.items()}
     path = doe.steepest_ascent({n: coefs[n] for n in screen.chosen}, screen.ranges,
                                base_step=stage.base_step, n_steps=stage.steps, maximize=maximize,
