@@ -30,10 +30,19 @@ def _write(tmp_path: Path, text: str, name: str = "spec.yaml") -> Path:
     return path
 
 
-def _liggghts_children() -> list[str]:
-    out = subprocess.run(["pgrep", "-a", "-f", "liggghts -in in.liggghts"], capture_output=True,
+def _liggghts_children(root: Path) -> list[str]:
+    """Engine processes still running in a run folder under ``root`` (others are ignored)."""
+    out = subprocess.run(["pgrep", "-f", "liggghts -in in.liggghts"], capture_output=True,
                          text=True).stdout
-    return [line for line in out.splitlines() if "pgrep" not in line]
+    alive = []
+    for pid in out.split():
+        try:
+            cwd = os.readlink(f"/proc/{pid}/cwd")
+        except OSError:
+            continue  # ended meanwhile
+        if cwd.startswith(str(root)):
+            alive.append(f"{pid} {cwd}")
+    return alive
 
 
 def test_small_campaign_responses_match_the_dump(tmp_path: Path, cli) -> None:
@@ -97,7 +106,7 @@ run: {timeout_s: 2, retries: 1}
     assert (run_dir / "attempt1.stdout.txt").exists()
     assert 4.0 <= failure["engine_wall_s"] < 10.0
     assert elapsed < 30
-    assert not _liggghts_children()
+    assert not _liggghts_children(tmp_path)
 
 
 def test_cache_reuses_finished_runs_and_new_inputs_rerun(tmp_path: Path, cli) -> None:
@@ -133,7 +142,7 @@ def test_killed_campaign_resumes_without_losing_runs(tmp_path: Path) -> None:
     process.wait()
     assert 1 <= len(finished) < 4
     time.sleep(0.5)
-    assert not _liggghts_children()  # the engine died with its campaign
+    assert not _liggghts_children(tmp_path)  # the engine died with its campaign
     ledger = pd.read_csv(out / "ledger.csv")  # never torn
     assert len(ledger) == 4
     resumed = subprocess.run(command, capture_output=True, text=True, timeout=300)
