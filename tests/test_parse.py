@@ -56,7 +56,8 @@ ERROR: Lost atoms: original 10 current 9 (./src/thermo.cpp:445)
 def test_dump_all_frames_and_last_complete_frame(tmp_path: Path) -> None:
     path = tmp_path / "d.dump"
     path.write_text(DUMP)
-    with pytest.raises(RicecalError, match="malformed dump frame at line 24: file ends inside the frame"):
+    with pytest.raises(RicecalError,
+                       match="malformed dump frame at line 24: file ends inside the frame"):
         list(iter_frames(path))
     last = read_last_frame(path)  # the cut frame at step 1000 is skipped
     assert last.timestep == 500

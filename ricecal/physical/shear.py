@@ -34,6 +34,7 @@ from ricecal.errors import RicecalError
 from ricecal.geometry import holding_cylinder, shear_blade, write_stl
 from ricecal.parse.table import read_table
 from ricecal.physical.base import Engine, Parameter, Value
+from ricecal.physical.deckvars import variable_lines
 from ricecal.seed import STATES, SeedDimensions
 from ricecal.seed.bonded import (
     BondedSeed,
@@ -266,11 +267,7 @@ def setup_text(params: Mapping[str, Value], p: ShearPlan) -> str:
         "clearance": p.clearance,
         "skin": 0.2e-3,
     }
-    lines = ["# written by ricecal.physical.shear (derived numbers)"]
-    for k, val in rows.items():
-        lines.append(f"variable {k} equal {val:.12g}" if isinstance(val, float)
-                     else f"variable {k} equal {val}")
-    return "\n".join(lines) + "\n"
+    return variable_lines("ricecal.physical.shear", rows, digits=12)
 
 
 class ShearTest:

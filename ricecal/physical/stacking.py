@@ -20,6 +20,7 @@ from ricecal.errors import RicecalError
 from ricecal.geometry import build_stacking_box, size_box, write_stl
 from ricecal.geometry.stacking_box import BoxDims
 from ricecal.physical.base import Engine, Parameter, Value
+from ricecal.physical.deckvars import variable_lines
 from ricecal.seed import STATES, BatchMix, SeedDimensions, build_seed, contact_multiplicity
 from ricecal.seed.files import metrics, write_parts, write_sphere_table
 from ricecal.seeds import prime_seed
@@ -200,11 +201,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
         "thermo_every": check,
         "dump_every": _steps(float(v["dump_interval"]), dt),
     }
-    lines = ["# written by ricecal.physical.stacking (derived numbers)"]
-    for k, val in rows.items():
-        lines.append(f"variable {k} equal {val:.9g}" if isinstance(val, float)
-                     else f"variable {k} equal {val}")
-    return "\n".join(lines) + "\n"
+    return variable_lines("ricecal.physical.stacking", rows, digits=9)
 
 
 def seeds_text(params: Mapping[str, Value], p: StackingPlan) -> str:
