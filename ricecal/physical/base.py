@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal, Protocol
 
+from ricecal.errors import RicecalError
+
 Value = float | int | str
 Engine = Literal["liggghts", "bond"]
 
@@ -25,6 +27,20 @@ class Parameter:
     choices: tuple[str, ...] | None = None
     integer: bool = False
     doc: str = ""
+
+
+def with_defaults(test: str, parameters: Mapping[str, Parameter],
+                  params: Mapping[str, Value]) -> dict[str, Value]:
+    """Every parameter's value: the given ones over the defaults; unknown names are errors."""
+    unknown = set(params) - set(parameters)
+    if unknown:
+        raise RicecalError(f"{test}: unknown parameter(s) {', '.join(sorted(unknown))}")
+    return {**{k: p.default for k, p in parameters.items()}, **params}
+
+
+def youngs_modulus(shear_modulus: float, poisson: float) -> float:
+    """Young's modulus from shear modulus and Poisson ratio: E = 2 G (1 + nu)."""
+    return 2.0 * shear_modulus * (1.0 + poisson)
 
 
 class PhysicalTest(Protocol):

@@ -33,7 +33,7 @@ from ricecal.bond.logs import read_breaks
 from ricecal.errors import RicecalError
 from ricecal.geometry import holding_cylinder, shear_blade, write_stl
 from ricecal.parse.table import read_table
-from ricecal.physical.base import Engine, Parameter, Value
+from ricecal.physical.base import Engine, Parameter, Value, with_defaults, youngs_modulus
 from ricecal.physical.deckvars import variable_lines
 from ricecal.seed import STATES, SeedDimensions
 from ricecal.seed.bonded import (
@@ -92,17 +92,10 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
 
 
 def _values(params: Mapping[str, Value]) -> dict[str, Value]:
-    unknown = set(params) - set(PARAMETERS)
-    if unknown:
-        raise RicecalError(f"shear: unknown parameter(s) {', '.join(sorted(unknown))}")
-    out = {k: p.default for k, p in PARAMETERS.items()}
-    out.update(params)
-    return out
+    return with_defaults("shear", PARAMETERS, params)
 
 
-def youngs(g: float, nu: float) -> float:
-    """Young's modulus from shear modulus and Poisson ratio: E = 2 G (1 + nu)."""
-    return 2.0 * g * (1.0 + nu)
+youngs = youngs_modulus
 
 
 def rayleigh_time(radius: float, density: float, shear_modulus: float, nu: float) -> float:

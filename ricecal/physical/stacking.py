@@ -19,7 +19,7 @@ import numpy as np
 from ricecal.errors import RicecalError
 from ricecal.geometry import build_stacking_box, size_box, write_stl
 from ricecal.geometry.stacking_box import BoxDims
-from ricecal.physical.base import Engine, Parameter, Value
+from ricecal.physical.base import Engine, Parameter, Value, with_defaults, youngs_modulus
 from ricecal.physical.deckvars import variable_lines
 from ricecal.seed import STATES, BatchMix, SeedDimensions, build_seed, contact_multiplicity
 from ricecal.seed.files import metrics, write_parts, write_sphere_table
@@ -113,16 +113,10 @@ class StackingPlan:
 
 
 def _values(params: Mapping[str, Value]) -> dict[str, Value]:
-    unknown = set(params) - set(PARAMETERS)
-    if unknown:
-        raise RicecalError(f"stacking: unknown parameter(s) {', '.join(sorted(unknown))}")
-    out = {k: p.default for k, p in PARAMETERS.items()}
-    out.update(params)
-    return out
+    return with_defaults("stacking", PARAMETERS, params)
 
 
-def _youngs(g: float, nu: float) -> float:
-    return 2.0 * g * (1.0 + nu)
+_youngs = youngs_modulus
 
 
 def hertz_contact_time(m_eff: float, r_eff: float, e_eff: float, v: float) -> float:
