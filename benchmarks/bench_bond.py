@@ -1,25 +1,36 @@
 """Cost of the parallel-bond extension.
 
 CPU time per step with bonds (``ricecal-bond``) over the same deck without bonds (plain
-``liggghts``, no fix external), goal <= 1.15, for three decks:
+``liggghts``, no fix external), goal <= 1.15, for four decks:
 
-* ``rice``: 1000 bonded rice seeds of ``ricecal.seed.bonded`` (250 of each state
-  broken_breast, bud1, bud2, bud3): 7 clamped matrix spheres + 1-6 bud spheres each, the
-  seed's own bonds (4750 bonds, 10250 spheres, 0.46 bonds per sphere), packed side by side,
-  buds started at random velocities up to 0.05 m/s, gravity, floor.
+* ``rice_free`` (the use case: the case that says what bonds cost in the seed meter and other
+  flowing decks): 1000 bonded rice seeds of ``ricecal.seed.bonded`` (250 of each state
+  broken_breast, bud1, bud2, bud3) with every sphere free (nve/sphere): the 7 matrix spheres
+  of a seed held by 6 unbreakable bonds, the 1-6 bud spheres by the seed's own bonds (10750
+  bonds, 10250 spheres, 1.05 bonds per sphere), settled under gravity as a 10-layer bed on a
+  floor between side walls, so that seeds touch each other (Hertz-Mindlin contacts between
+  seeds, none inside a seed).
+* ``rice``: the same seeds as in the shear test: 7 clamped matrix spheres (not integrated,
+  no matrix-matrix or bud-bud contacts) + 1-6 bonded bud spheres each (4750 bonds, 0.46 bonds
+  per sphere), side by side, buds started at random velocities up to 0.05 m/s, gravity,
+  floor.  Kept as the worst case for the ratio: the plain step is almost free (few
+  integrated atoms and contacts), so the ratio is mostly the bond cost itself.
 * ``dense`` / ``loose``: 1000 straight 5-sphere chains (4 bonds each, 0.8 bonds per sphere)
   in a packed block (every sphere touching its lateral neighbours) or a loose cloud (hardly
-  any contacts: the worst case for the ratio).
+  any contacts), the synthetic cases of the first measurements.
 
 and the same free vibrating bonded pair in LIGGGHTS + extension and in LAMMPS BPM
 (bond_style bpm/rotational smooth no): ratio of the time-stepping loop wall times.
+
+The per-bond cost printed is (step with bonds - step without) / bonds.
 
 The machine is shared, so LIGGGHTS steps are timed as child CPU time (user + sys) of a run of
 N steps minus that of the same deck run for 1 step (start-up, read_data, bond file), with the
 bonded and plain runs alternating (see ``bench_case``).
 
 Run:  .venv/bin/python benchmarks/bench_bond.py [--steps 3000] [--repeat 3] [--cases ...]
-      [--json out.json]      (about 3 minutes)
+      [--json out.json]      (about 4 minutes; rice_free first settles its bed, ~15 s;
+      on a shared machine pin it to a free core: taskset -c 1 ...)
 """
 
 from __future__ import annotations
@@ -120,13 +131,19 @@ def _f(value: float) -> str:
     return repr(float(value))
 
 
-def bonded_seed_files(folder: Path) -> dict[str, int]:
-    """Data file of 1000 seeds (matrix type 1, bud type 2) and their bond file."""
+def seed_kinds() -> tuple[list, BondType]:
+    """The four bonded seeds of SEED_STATES and the bond type of their own bonds."""
     kinds = [build_bonded_seed(s) for s in SEED_STATES]
     radius = {float(r) for k in kinds for r in k.bond_radius}
     if len(radius) != 1:
         raise RuntimeError(f"seed bonds have several radii {radius}: one bond type assumed")
-    bond = BondType(Sn=1e10, St=5e9, sigma_c=5e6, tau_c=5e6, radius=radius.pop(), damp=0.1)
+    return kinds, BondType(Sn=1e10, St=5e9, sigma_c=5e6, tau_c=5e6, radius=radius.pop(),
+                           damp=0.1)
+
+
+def bonded_seed_files(folder: Path) -> dict[str, int]:
+    """Data file of 1000 seeds (matrix type 1, bud type 2) and their bond file."""
+    kinds, bond = seed_kinds()
     nx, ny, nz = SEED_GRID
     px, py, pz = SEED_PITCH
     rng = np.random.default_rng(11)
@@ -182,6 +199,103 @@ run {steps}
 """
 
 
+# ---- 1000 free bonded rice seeds settled as a bed: how the seed meter will use them ----
+# Every sphere is integrated (nve/sphere); the 7 matrix spheres of a seed hang together by 6
+# unbreakable bonds, the buds by the seed's own bonds; contacts between seeds are Hertz-Mindlin,
+# those inside a seed are excluded (molecule = seed).  10 layers of 10 x 10 seeds, the layers
+# shifted by half a pitch in y so that each seed nests in the groove of two seeds below, fall
+# onto the floor between two side walls and settle at 1 g (first with viscous damping to stop
+# the bouncing), the bed is written out and the timed decks start from it (bonds formed in the
+# settled state).
+
+FREE_PITCH = (0.0135, 2.25e-3, 1.95e-3)
+FREE_WALL_Y = (SEED_GRID[1] / 2 + 0.25) * FREE_PITCH[1] + 4e-5
+MATRIX_BOND = BondType(Sn=1e10, St=5e9, radius=0.5e-3, damp=0.1)  # unbreakable
+SETTLE_STEPS = (8000, 4000)  # with viscous damping, then without
+MASSES = re.compile(r"\nMasses\n\n(?:\d+ \S+\n)+")
+
+
+def free_seed_files(folder: Path) -> dict[str, int]:
+    """Data file of the unsettled bed (hybrid granular molecular) and its bond file."""
+    kinds, bond = seed_kinds()
+    nx, ny, nz = SEED_GRID
+    px, py, pz = FREE_PITCH
+    atoms, pairs, types = [], [], []
+    tag = 0
+    for n, (i, j, k) in enumerate(np.ndindex(nx, ny, nz)):
+        kind = kinds[n % len(kinds)]
+        shift = (0.25 if k % 2 else -0.25) * py
+        centre = np.array([0.005 + i * px, (j - (ny - 1) / 2) * py + shift, 1.14e-3 + k * pz])
+        first = tag + 1
+        for c, r, bud in zip(kind.seed.centers, kind.seed.radii, kind.seed.is_bud, strict=True):
+            tag += 1
+            x, y, z = centre + c
+            atoms.append(f"{tag} {BUD_TYPE if bud else MATRIX_TYPE} {_f(x)} {_f(y)} {_f(z)} "
+                         f"{_f(2 * r)} {_f(SEED_RHO)} {n + 1}")
+        matrix = np.flatnonzero(~kind.seed.is_bud)  # along the seed axis
+        chain = np.column_stack([matrix[:-1], matrix[1:]])
+        pairs += [kind.pairs + first, chain + first]
+        types += [np.full(len(kind.pairs), 1), np.full(len(chain), 2)]
+    (folder / "bed.data").write_text(
+        f"{nx * ny * nz} free bonded seeds\n\n{tag} atoms\n2 atom types\n\n"
+        "-0.001 0.14 xlo xhi\n-0.015 0.015 ylo yhi\n0 0.03 zlo zhi\n\n"
+        "Atoms\n\n" + "\n".join(atoms) + "\n")
+    ids = np.vstack(pairs)
+    write_bond_file(folder / "bonds.txt", {1: bond, 2: MATRIX_BOND}, ids, np.concatenate(types))
+    return {"seeds": nx * ny * nz, "spheres": tag, "bonds": len(ids)}
+
+
+def free_seed_deck(data: str, bonded: bool, runs: str) -> str:
+    """The bed deck: every sphere integrated, contacts between seeds, floor and side walls;
+    ``runs`` (gravity fix and run commands) ends it."""
+    fix = "fix bonds all external pf/callback 1 1\n" if bonded else ""
+    wall = "wall/gran model hertz tangential history primitive type 1"
+    return f"""atom_style hybrid granular molecular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+read_data {data}
+neighbor 0.0005 bin
+neigh_modify delay 0 exclude molecule all
+fix m1 all property/global youngsModulus peratomtype 5e6 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-6
+fix floor all {wall} zplane 0.0
+fix ylo all {wall} yplane {-FREE_WALL_Y!r}
+fix yhi all {wall} yplane {FREE_WALL_Y!r}
+fix integ all nve/sphere
+{fix}thermo 1000
+{runs}
+"""
+
+
+def free_case(folder: Path, steps: int) -> dict[str, int]:
+    """Files of the settled bed of free bonded seeds; settles it (ricecal-bond, untimed)."""
+    sizes = free_seed_files(folder)
+    damped, free = SETTLE_STEPS
+    settle = (f"fix grav all gravity 9.81 vector 0 0 -1\nfix visc all viscous 1e-3\n"
+              f"run {damped}\nunfix visc\nrun {free}\nwrite_data settled.data")
+    (folder / "settle.in").write_text(free_seed_deck("bed.data", True, settle))
+    run([str(driver_path()), "-bonds", "bonds.txt", "-breaks", "settle_breaks.csv", "-in",
+         "settle.in", "-echo", "none", "-screen", "none", "-log", "settle.log"], folder)
+    lost = len((folder / "settle_breaks.csv").read_text().splitlines()) - 1
+    if lost:
+        raise RuntimeError(f"{folder}: {lost} bonds broke while the bed settled")
+    data = folder / "settled.data"  # write_data adds per-type masses of 0: read_data rejects them
+    data.write_text(MASSES.sub("\n", data.read_text(), count=1))
+    for n in (1, steps):
+        runs = f"fix grav all gravity 9.81 vector 0 0 -1\nrun {n}"
+        (folder / f"bonded{n}.in").write_text(free_seed_deck("settled.data", True, runs))
+        (folder / f"plain{n}.in").write_text(free_seed_deck("settled.data", False, runs))
+    return sizes
+
+
 def loop_time(log: Path) -> float:
     match = LOOP.findall(log.read_text())
     if not match:
@@ -232,7 +346,12 @@ def bench_case(folder: Path, name: str, steps: int, repeat: int) -> dict[str, fl
     of the per-repeat ratios.
     """
     folder.mkdir()
-    sizes = rice_case(folder, steps) if name == "rice" else chain_case(folder, name, steps)
+    if name == "rice":
+        sizes = rice_case(folder, steps)
+    elif name == "rice_free":
+        sizes = free_case(folder, steps)
+    else:
+        sizes = chain_case(folder, name, steps)
     common = ["-echo", "none", "-screen", "none", "-log", "log.txt"]
     heads = {"bonded": [str(driver_path()), "-bonds", "bonds.txt", "-breaks", "breaks.csv"],
              "plain": ["liggghts"]}
@@ -278,8 +397,9 @@ def bench_pair(folder: Path, steps: int, repeat: int) -> dict[str, float]:
             "loop_lammps_s": min(lammps), "ratio": min(ours) / min(lammps)}
 
 
-CASES = ("rice", "dense", "loose")
-TITLES = {"rice": "1000 bonded rice seeds (clamped 7-sphere matrix + 1-6 bonded bud spheres)",
+CASES = ("rice_free", "rice", "dense", "loose")
+TITLES = {"rice_free": "1000 free bonded rice seeds settled as a bed (use case)",
+          "rice": "1000 bonded rice seeds (clamped 7-sphere matrix + 1-6 bonded bud spheres)",
           "dense": "1000 5-sphere chains, dense block",
           "loose": "1000 5-sphere chains, loose cloud"}
 

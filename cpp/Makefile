@@ -4,12 +4,16 @@
 # The MPI compiler wrapper (LIGGGHTS headers include mpi.h); override with MPICXX=...
 MPICXX   ?= mpicxx
 # -fopenmp-simd: honour "#pragma omp simd" (no OpenMP runtime); -ffp-contract=off: no fused
-# multiply-add anywhere, so the AVX2 and SSE2 clones of the bond kernel give identical numbers;
+# multiply-add anywhere, so the AVX-512, AVX2 and SSE2 clones of the bond kernel agree bit for bit;
 # -fno-math-errno: sqrt need not set errno (same results), so the kernel can be vectorised.
 # (CXXFLAGS given on the command line replace only the optimisation flags.)
 CXXFLAGS ?= -O3
 BASEFLAGS = -fopenmp-simd -ffp-contract=off -fno-math-errno -std=c++11 -Wall -Wextra -DOMPI_SKIP_MPICXX \
             -DMPICH_SKIP_MPICXX
+# Kernel only: let the AVX-512 clone load the atoms of 8 bonds with one gather instruction
+# instead of 8 scalar loads and shuffles (GCC's generic tuning avoids gathers; same results).
+# Empty it for compilers other than GCC.
+KERNELFLAGS ?= -mtune-ctrl=use_gather
 LIGGGHTS_INC ?= /usr/include/liggghts
 LIBS     = -lliggghts
 BUILD    = ../build
@@ -29,6 +33,8 @@ $(BIN): $(OBJ)
 $(OBJDIR)/%.o: ricecal_bond/%.cpp $(HDR)
 	@mkdir -p $(OBJDIR)
 	$(MPICXX) $(CXXFLAGS) $(BASEFLAGS) -isystem $(LIGGGHTS_INC) -c $< -o $@
+
+$(OBJDIR)/bond_kernel.o: BASEFLAGS += $(KERNELFLAGS)
 
 clean:
 	rm -rf $(OBJDIR) $(BIN)

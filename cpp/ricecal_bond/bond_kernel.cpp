@@ -10,7 +10,7 @@ namespace {
 // (-DRICECAL_NO_CLONES builds the baseline version only, e.g. to compare the two.)
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
     !defined(RICECAL_NO_CLONES)
-#define RICECAL_CLONES __attribute__((target_clones("avx2", "default")))
+#define RICECAL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define RICECAL_CLONES
 #endif
@@ -18,8 +18,8 @@ namespace {
 // Every line mirrors the scalar Vec3 code of the model, operation by operation (same
 // rounding): cross(a, b) = (ay bz - az by, az bx - ax bz, ax by - ay bx), dot left to right.
 template <bool Integrate, bool Damp>
-inline __attribute__((always_inline)) void kernel(double *const *c, const int *__restrict i1,
-                                                  const int *__restrict i2,
+inline __attribute__((always_inline)) void kernel(double *const *c, const long *__restrict i1,
+                                                  const long *__restrict i2,
                                                   const double *__restrict x,
                                                   const double *__restrict v,
                                                   const double *__restrict w, size_t n,
@@ -61,7 +61,7 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const int *_
   double *__restrict broken = c[C_BROKEN];
 #pragma omp simd
   for (size_t k = 0; k < n; ++k) {
-    const int a1 = 3 * i1[k], a2 = 3 * i2[k];  // atom rows (LIGGGHTS arrays are contiguous)
+    const long a1 = 3 * i1[k], a2 = 3 * i2[k];  // atom rows (LIGGGHTS arrays are contiguous)
     const double dx = x[a2] - x[a1], dy = x[a2 + 1] - x[a1 + 1], dz = x[a2 + 2] - x[a1 + 2];
     const double L = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv_L = 1.0 / L;
@@ -174,7 +174,7 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const int *_
 
 // One clone per instruction set (see RICECAL_CLONES) for each variant of the kernel.
 #define RICECAL_KERNEL(name, integrate, damp)                                         \
-  RICECAL_CLONES void name(double *const *c, const int *i1, const int *i2, const double *x, \
+  RICECAL_CLONES void name(double *const *c, const long *i1, const long *i2, const double *x, \
                            const double *v, const double *w, size_t n, double dt) {  \
     kernel<integrate, damp>(c, i1, i2, x, v, w, n, dt);                               \
   }
@@ -190,8 +190,8 @@ void bond_kernel(BondTable &t, size_t start, size_t n, const double *x, const do
                  const double *w, double dt, bool integrate, bool damp) {
   double *c[N_COL];
   for (int k = 0; k < N_ROW_COL; ++k) c[k] = t.col[k].data() + start;
-  for (int k = N_ROW_COL; k < N_COL; ++k) c[k] = t.col[k].data();
-  const int *i1 = t.i1.data() + start, *i2 = t.i2.data() + start;
+  for (int k = N_ROW_COL; k < N_COL; ++k) c[k] = t[static_cast<Col>(k)];
+  const long *i1 = t.i1.data() + start, *i2 = t.i2.data() + start;
   if (integrate) {
     if (damp) kernel_step_damp(c, i1, i2, x, v, w, n, dt);
     else kernel_step(c, i1, i2, x, v, w, n, dt);

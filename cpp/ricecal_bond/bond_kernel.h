@@ -2,10 +2,10 @@
 //
 // The hot loop is split in three passes: lookup (scalar: local indices of both atoms of every
 // bond), kernel (branch-free arithmetic over the columns, reading x, v, omega of the atoms by
-// index, vectorised across bonds; an AVX2 clone is picked at run time on CPUs that have it, plain
-// SSE2 otherwise, both without FMA so every machine gets the same numbers), scatter (scalar:
-// forces into fexternal and torques into atom->torque, in row order).  The arithmetic is
-// the same expression sequence as docs/bonds.md, operation by operation.
+// index, vectorised across bonds; an AVX-512 or AVX2 clone is picked at run time on CPUs that
+// have it, plain SSE2 otherwise, all without FMA so every machine gets the same numbers),
+// scatter (scalar: forces into atom->f and torques into atom->torque, in row order).  The
+// arithmetic is the same expression sequence as docs/bonds.md, operation by operation.
 #ifndef RICECAL_BOND_BOND_KERNEL_H
 #define RICECAL_BOND_BOND_KERNEL_H
 
@@ -22,11 +22,10 @@ enum Col {
   C_SIGMA_C, C_TAU_C,
   // state carried between steps (bond axis, Fn, Ft, Mn, Mt)
   C_NX, C_NY, C_NZ, C_FN, C_FTX, C_FTY, C_FTZ, C_MN, C_MTX, C_MTY, C_MTZ,
-  // broken flag of this step (1.0 = broke)
-  C_BROKEN,
   N_ROW_COL,  // the columns above have one row per bond, the ones below kBlock rows
-  // results for one block of rows: force on atom 2, torques on atoms 1 and 2
-  C_FX = N_ROW_COL, C_FY, C_FZ, C_T1X, C_T1Y, C_T1Z, C_T2X, C_T2Y, C_T2Z,
+  // results for one block of rows: force on atom 2, torques on atoms 1 and 2, broken flag
+  // of this step (1.0 = broke)
+  C_FX = N_ROW_COL, C_FY, C_FZ, C_T1X, C_T1Y, C_T1Z, C_T2X, C_T2Y, C_T2Z, C_BROKEN,
   N_COL
 };
 
@@ -34,15 +33,18 @@ enum Col {
 const size_t kBlock = 256;
 
 struct BondTable {
-  BondTable() {
-    for (int c = N_ROW_COL; c < N_COL; ++c) col[c].resize(kBlock);
-  }
-  std::vector<double> col[N_COL];
+  std::vector<double> col[N_ROW_COL];
+  // the result columns, kBlock apart in one array (one base pointer for the scatter)
+  std::vector<double> block = std::vector<double>((N_COL - N_ROW_COL) * kBlock);
   std::vector<int> bond;        // index into BondModel's bond list
   std::vector<int> tag1, tag2;  // atom ids
-  std::vector<int> i1, i2;      // local atom indices of this step
+  // local atom indices of this step; 64-bit like the doubles, or the kernel would be
+  // vectorised at the int width (twice the lanes, registers spilled)
+  std::vector<long> i1, i2;
   size_t size() const { return bond.size(); }
-  double *operator[](Col c) { return col[c].data(); }
+  double *operator[](Col c) {
+    return c < N_ROW_COL ? col[c].data() : block.data() + (c - N_ROW_COL) * kBlock;
+  }
 };
 
 // One pass of the kernel over rows [start, start + n), n <= kBlock, results in rows [0, n) of

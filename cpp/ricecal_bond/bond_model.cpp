@@ -55,6 +55,38 @@ class SeedLabel {
   double *values_ = nullptr;
 };
 
+template <class T>
+void permute(std::vector<T> &v, const std::vector<size_t> &perm) {
+  std::vector<T> out(perm.size());
+  for (size_t r = 0; r < perm.size(); ++r) out[r] = v[perm[r]];
+  v.swap(out);
+}
+
+// Adds the block results of rows [start, start + m) to the forces f and torques t of their
+// atoms, in row order.
+void scatter(BondTable &tab, size_t start, size_t m, double *__restrict f, double *__restrict t) {
+  const long *i1 = tab.i1.data() + start, *i2 = tab.i2.data() + start;
+  const double *__restrict r = tab[C_FX];
+  auto res = [r](Col c, size_t k) { return r[(c - C_FX) * kBlock + k]; };
+  for (size_t k = 0; k < m; ++k) {
+    const double fx = res(C_FX, k), fy = res(C_FY, k), fz = res(C_FZ, k);
+    double *fa = f + 3 * static_cast<size_t>(i1[k]), *fb = f + 3 * static_cast<size_t>(i2[k]);
+    double *ta = t + 3 * static_cast<size_t>(i1[k]), *tb = t + 3 * static_cast<size_t>(i2[k]);
+    fb[0] += fx;
+    fb[1] += fy;
+    fb[2] += fz;
+    fa[0] += -fx;
+    fa[1] += -fy;
+    fa[2] += -fz;
+    tb[0] += res(C_T2X, k);
+    tb[1] += res(C_T2Y, k);
+    tb[2] += res(C_T2Z, k);
+    ta[0] += res(C_T1X, k);
+    ta[1] += res(C_T1Y, k);
+    ta[2] += res(C_T1Z, k);
+  }
+}
+
 }  // namespace
 
 bool BondModel::add_bond(long id1, long id2, int type, const BondParams &p,
@@ -215,7 +247,7 @@ bool BondModel::lookup(LAMMPS_NS::Atom *atom, std::vector<char> &lost) {
   const size_t n = table_.size();
   const int nlocal = atom->nlocal, tag_max = atom->map_tag_max;
   const int *tag1 = table_.tag1.data(), *tag2 = table_.tag2.data();
-  int *i1 = table_.i1.data(), *i2 = table_.i2.data();
+  long *i1 = table_.i1.data(), *i2 = table_.i2.data();
   bool ok = true, moved = false;
   for (size_t r = 0; r < n; ++r) {
     const int i = tag1[r] <= tag_max ? atom->map(tag1[r]) : -1;
@@ -237,30 +269,24 @@ void BondModel::reorder() {
   const size_t n = table_.size();
   std::vector<size_t> perm(n);
   for (size_t r = 0; r < n; ++r) perm[r] = r;
-  const int *i1 = table_.i1.data(), *i2 = table_.i2.data();
+  const long *i1 = table_.i1.data(), *i2 = table_.i2.data();
   std::stable_sort(perm.begin(), perm.end(), [&](size_t a, size_t b) {
     return std::min(i1[a], i2[a]) < std::min(i1[b], i2[b]);
   });
-  std::vector<double> dtmp(n);
-  for (int c = 0; c < N_ROW_COL; ++c) {
-    std::vector<double> &col = table_.col[c];
-    for (size_t r = 0; r < n; ++r) dtmp[r] = col[perm[r]];
-    col.swap(dtmp);
-  }
-  std::vector<int> itmp(n);
-  std::vector<int> *ints[] = {&table_.bond, &table_.tag1, &table_.tag2, &table_.i1, &table_.i2};
-  for (std::vector<int> *v : ints) {
-    for (size_t r = 0; r < n; ++r) itmp[r] = (*v)[perm[r]];
-    v->swap(itmp);
-  }
+  for (int c = 0; c < N_ROW_COL; ++c) permute(table_.col[c], perm);
+  permute(table_.bond, perm);
+  permute(table_.tag1, perm);
+  permute(table_.tag2, perm);
+  permute(table_.i1, perm);
+  permute(table_.i2, perm);
 }
 
 
-void BondModel::apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
+void BondModel::apply(LAMMPS_NS::Atom *atom, double dt, bool integrate, long step,
                       double time, std::vector<BreakEvent> &breaks, long long nbuild) {
   event_bond_.clear();
   const size_t first = breaks.size();
-  apply_rows(atom, fext, dt, integrate, step, time, breaks, nbuild);
+  apply_rows(atom, dt, integrate, step, time, breaks, nbuild);
   if (event_bond_.size() < 2) return;
   // events in the order the bonds were made, whatever the order of the table rows
   std::vector<size_t> order(event_bond_.size());
@@ -272,27 +298,16 @@ void BondModel::apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool inte
   std::copy(sorted.begin(), sorted.end(), breaks.begin() + static_cast<long>(first));
 }
 
-void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate,
-                           long step, double time, std::vector<BreakEvent> &breaks,
+void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, long step,
+                           double time, std::vector<BreakEvent> &breaks,
                            long long nbuild) {
   const int nlocal = atom->nlocal;
   // LIGGGHTS moves, adds or removes atoms only when it rebuilds the neighbour lists; between
-  // rebuilds the local indices of the last step hold and the only non-zero rows of fexternal
-  // are those of the bonded atoms (written by the last step).
-  const AtomLayout now{nbuild, nlocal, atom->map_tag_max, fext[0], atom->x[0]};
+  // rebuilds the local indices of the last step hold.
+  const AtomLayout now{nbuild, nlocal, atom->map_tag_max, atom->x[0]};
   const bool same = layout_valid_ && now == layout_;
   layout_ = now;
   layout_valid_ = true;
-  if (!same) {
-    if (nlocal > 0) std::memset(fext[0], 0, 3 * sizeof(double) * static_cast<size_t>(nlocal));
-  } else {
-    double *f0 = fext[0];
-    const int *i1 = table_.i1.data(), *i2 = table_.i2.data();
-    for (size_t r = 0; r < table_.size(); ++r) {
-      double *a = f0 + 3 * static_cast<size_t>(i1[r]), *b = f0 + 3 * static_cast<size_t>(i2[r]);
-      a[0] = a[1] = a[2] = b[0] = b[1] = b[2] = 0.0;
-    }
-  }
   if (table_.size() == 0) return;
   std::vector<char> flag;
   // rare: drop the bonds whose atoms are gone, then look up again
@@ -312,51 +327,32 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double **fext, double dt, bool
   }
   const size_t n = table_.size();
   BondTable &t = table_;
-  const int *i1 = t.i1.data(), *i2 = t.i2.data();
   const double *brk = t[C_BROKEN];
   double *Fx = t[C_FX], *Fy = t[C_FY], *Fz = t[C_FZ];
   double *T1x = t[C_T1X], *T1y = t[C_T1Y], *T1z = t[C_T1Z];
   double *T2x = t[C_T2X], *T2y = t[C_T2Y], *T2z = t[C_T2Z];
-  double *f0 = fext[0], *t0 = atom->torque[0];
-  bool any_broken = false;
+  double *f0 = atom->f[0], *t0 = atom->torque[0];
+  broken_rows_.clear();
   for (size_t start = 0; start < n; start += kBlock) {
     const size_t m = std::min(kBlock, n - start);
     bond_kernel(t, start, m, atom->x[0], atom->v[0], atom->omega[0], dt, integrate, any_damp_);
     if (integrate) {
       bool any = false;
-      for (size_t k = 0; k < m; ++k) any |= brk[start + k] != 0.0;
+      for (size_t k = 0; k < m; ++k) any |= brk[k] != 0.0;
       for (size_t k = 0; any && k < m; ++k) {
-        if (brk[start + k] == 0.0) continue;  // a broken bond's force is not applied
+        if (brk[k] == 0.0) continue;  // a broken bond's force is not applied
         Fx[k] = Fy[k] = Fz[k] = T1x[k] = T1y[k] = T1z[k] = T2x[k] = T2y[k] = T2z[k] = 0.0;
+        broken_rows_.push_back(start + k);
       }
-      any_broken |= any;
     }
-    for (size_t k = 0; k < m; ++k) {  // scatter in row order
-      const size_t a = 3 * static_cast<size_t>(i1[start + k]);
-      const size_t b = 3 * static_cast<size_t>(i2[start + k]);
-      f0[b] += Fx[k];
-      f0[b + 1] += Fy[k];
-      f0[b + 2] += Fz[k];
-      f0[a] += -Fx[k];
-      f0[a + 1] += -Fy[k];
-      f0[a + 2] += -Fz[k];
-      t0[b] += T2x[k];
-      t0[b + 1] += T2y[k];
-      t0[b + 2] += T2z[k];
-      t0[a] += T1x[k];
-      t0[a + 1] += T1y[k];
-      t0[a + 2] += T1z[k];
-    }
+    scatter(t, start, m, f0, t0);
   }
-  if (any_broken) record_breaks(step, time, breaks);
+  if (!broken_rows_.empty()) record_breaks(step, time, breaks);
 }
 
 void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &breaks) {
-  const size_t n = table_.size();
-  const double *brk = table_[C_BROKEN];
-  std::vector<char> flag(n, 0);
-  for (size_t r = 0; r < n; ++r) {
-    if (brk[r] == 0.0) continue;
+  std::vector<char> flag(table_.size(), 0);
+  for (size_t r : broken_rows_) {
     Bond &b = bonds_[table_.bond[r]];
     sync_row(r);
     update_stresses(b);

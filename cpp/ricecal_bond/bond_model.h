@@ -61,9 +61,10 @@ class BondModel {
   // Bonds touching atom pairs according to rule; returns how many bonds were made.
   long form(const FormRule &r, const BondParams &p, const std::string &path,
             LAMMPS_NS::Atom *atom, LAMMPS_NS::Modify *modify);
-  // One callback: zero fext, update (if integrate) and apply every active bond.
-  // nbuild: LIGGGHTS' count of neighbour-list builds (neighbor->ncalls).
-  void apply(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
+  // One callback: update (if integrate) every active bond and add its forces and torques to
+  // atom->f and atom->torque.  nbuild: LIGGGHTS' count of neighbour-list builds
+  // (neighbor->ncalls).
+  void apply(LAMMPS_NS::Atom *atom, double dt, bool integrate, long step,
              double time, std::vector<BreakEvent> &breaks, long long nbuild);
   // Forgets the atom layout of the last call (the next call looks every atom up again).
   void invalidate() { layout_valid_ = false; }
@@ -88,25 +89,25 @@ class BondModel {
   // so that the kernel and the scatter walk the atom arrays in memory order.
   bool lookup(LAMMPS_NS::Atom *atom, std::vector<char> &lost);
   void reorder();
-  void apply_rows(LAMMPS_NS::Atom *atom, double **fext, double dt, bool integrate, long step,
+  void apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, long step,
                   double time, std::vector<BreakEvent> &breaks, long long nbuild);
   // What must not change for the local indices of the last call to stay valid.
   struct AtomLayout {
     long long nbuild;
     int nlocal, tag_max;
-    const double *fext, *x;
+    const double *x;
     bool operator==(const AtomLayout &o) const {
-      return nbuild == o.nbuild && nlocal == o.nlocal && tag_max == o.tag_max &&
-             fext == o.fext && x == o.x;
+      return nbuild == o.nbuild && nlocal == o.nlocal && tag_max == o.tag_max && x == o.x;
     }
   };
   AtomLayout layout_{};
   bool layout_valid_ = false;
-  // Marks the rows flagged by the kernel as broken, logs them and drops them from table_.
+  // Marks broken_rows_ as broken, logs them and drops them from table_.
   void record_breaks(long step, double time, std::vector<BreakEvent> &breaks);
   std::vector<Bond> bonds_;  // every bond ever made; state of intact ones lives in table_
   BondTable table_;          // intact bonds (row order: see bond_kernel.h)
   bool any_damp_ = false;
+  std::vector<size_t> broken_rows_;  // rows the kernel flagged as broken in this apply()
   std::vector<int> event_bond_;  // bond index of each event of the current apply()
   std::set<std::pair<long, long> > pairs_;  // every bond ever made, broken ones included
   long nbroken_ = 0;

@@ -131,6 +131,10 @@ void Driver::before_run() {
     throw BondError(std::string("ricecal-bond: fix ") + found->id + " must use group all");
   fix_ = static_cast<LAMMPS_NS::FixExternal *>(found);
   fix_->set_callback(&Driver::callback, this);
+  // The callback adds the bond forces to atom->f itself, at the point where the fix would add
+  // fexternal (FixExternal::post_force: callback, then f += fexternal over the fix's group);
+  // with no group bit the fix skips that pass over all atoms, and fexternal is never read.
+  fix_->groupbit = 0;
   model_.invalidate();  // the deck may have changed atoms between runs
 }
 
@@ -145,11 +149,11 @@ void Driver::finish() {
   if (state_out_.is_open()) state_out_.close();
 }
 
-void Driver::callback(void *self, LAMMPS_NS::bigint step, int, int *, double **, double **fext) {
-  static_cast<Driver *>(self)->on_force(static_cast<long>(step), fext);
+void Driver::callback(void *self, LAMMPS_NS::bigint step, int, int *, double **, double **) {
+  static_cast<Driver *>(self)->on_force(static_cast<long>(step));
 }
 
-void Driver::on_force(long step, double **fext) {
+void Driver::on_force(long step) {
   LAMMPS_NS::Atom *atom = lmp_->atom;
   LAMMPS_NS::Update *update = lmp_->update;
   const bool integrate = step > last_step_;  // setup() calls this too: apply, don't integrate
@@ -162,7 +166,7 @@ void Driver::on_force(long step, double **fext) {
   }
   const double time = update->atime + (step - update->atimestep) * update->dt;
   pending_.clear();
-  model_.apply(atom, fext, update->dt, integrate, step, time, pending_,
+  model_.apply(atom, update->dt, integrate, step, time, pending_,
                static_cast<long long>(lmp_->neighbor->ncalls));
   for (const BreakEvent &e : pending_)
     breaks_out_ << e.step << "," << e.time << "," << e.id1 << "," << e.id2 << "," << e.type << ","

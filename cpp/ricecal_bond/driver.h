@@ -34,7 +34,7 @@ class Driver {
  private:
   static void callback(void *self, LAMMPS_NS::bigint step, int nlocal, int *tag, double **x,
                        double **fext);
-  void on_force(long step, double **fext);
+  void on_force(long step);
   void resolve_options();
   void write_state(long step, double time);
   void write_forces();
