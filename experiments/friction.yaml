@@ -9,7 +9,7 @@ target_source: "measured: mean of 3 stacking tests (paper)"
 output: results/friction
 # Model defaults (ricecal/physical/stacking.py; the study in docs/stacking.md): 600 seeds of
 # 11 sphere stations, G = 2.16e6 Pa (Table 1 / 50, for a 4.5x longer time step), Table 1
-# contact values, baffle lifted at 1 m/s, KE stop.
+# contact values, baffle lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s.
 fixed: {}
 quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (docs/stacking.md)
   n_seeds: 150
@@ -53,11 +53,10 @@ surface:
   alpha: 0.05
   reduce: hierarchical
   pick: center
-refine:
-  max_runs: 2
-  tolerance: 0.01
+# No refinement with real runs here: one run scatters by ~4 deg (SD) near the target, so
+# secant steps on single runs chase noise (docs/stacking.md). The runs go to verification.
 verify:
-  replicates: 2
+  replicates: 4
   tolerance: 0.02
 paper:
   mu_seed_seed: 0.644

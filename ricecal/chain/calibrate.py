@@ -9,6 +9,7 @@ import pandas as pd
 
 from ricecal.atomic import write_json_atomic
 from ricecal.chain.report import write_report
+from ricecal.chain.scatter import pooled_sd, verification_scatter
 from ricecal.chain.spec import CaseSpec, ChainSpec
 from ricecal.chain.stages import (
     StageContext,
@@ -88,6 +89,9 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         point = refine.point
     verify = run_verify(ctx, spec.verify, point)
     rel_error = abs(verify.mean - target) / abs(target)
+    scatter = verification_scatter(
+        *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response),
+        verify.responses, target, spec.verify.tolerance)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
         artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir,
@@ -105,6 +109,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
                          "rel_error": rel_error, "within_tolerance":
                          bool(rel_error <= spec.verify.tolerance),
                          "tolerance": spec.verify.tolerance, "run_dirs": verify.run_dirs},
+        "scatter": scatter.to_dict(),
         "solution": surface.solution.to_dict(),
         "surface_ranges": {n: list(r) for n, r in ranges.items()},
         "surface_model": surface.model_note,

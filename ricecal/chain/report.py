@@ -28,6 +28,23 @@ def _relative(path: str | Path, folder: Path) -> str:
         return str(path)
 
 
+def _scatter_lines(record: dict, response: str) -> list[str]:
+    """What the simulator's own run-to-run noise means for the verification."""
+    scatter = record.get("scatter") or {}
+    if not scatter.get("df"):
+        return ["Run-to-run scatter: no parameter set was run twice, so it is not known.", ""]
+    low, high = scatter["ci95_verification"]
+    tol = record["verification"]["tolerance"]
+    return [
+        f"Run-to-run scatter (random seeds only, pooled over {scatter['groups']} replicated "
+        f"parameter sets, {scatter['df']} df): SD {scatter['sd']:.3g} per run; the verification "
+        f"mean has standard error {scatter['se_verification']:.3g}, 95 % interval "
+        f"{low:.4g}–{high:.4g}. A 95 % interval within ±{100 * tol:.0f} % of the target needs "
+        f"about {scatter['runs_for_tolerance']} verification runs.",
+        "",
+    ]
+
+
 def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path:
     """Write ``report.md`` beside ``calibration.json``."""
     response = record["response"]
@@ -58,6 +75,7 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
         f"Solve: {record['solution']['message']}",
         "",
     ]
+    lines += _scatter_lines(record, response)
     if record.get("dropped_runs"):
         lines += ["Runs that finished but gave no measurable response (left out of the fits):",
                   ""] + [f"- {d['stage']} run {d['run']}: {d['message']}"

@@ -67,6 +67,8 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("fill_aspect", 1.0, 0.4, 2.5, doc="bed height / box length"),
     _P("dt_fraction", 0.1, 0.02, 0.15, doc="time step / Hertz contact time (0.2 blows up)"),
     _P("ke_vrms", 0.01, 0.001, 0.1, doc="stop when sqrt(2 KE / M) < this (m/s)"),
+    _P("stop_vmax", 0.01, 0.001, 1.0,
+       doc="and when no sphere is faster than this (m/s): a slow avalanche still counts"),
     _P("check_interval", 0.02, 0.005, 0.2, doc="s between KE checks"),
     _P("settle_max_time", 1.0, 0.1, 5.0, doc="cap of the settling stage (s)"),
     _P("min_collapse_time", 0.3, 0.0, 2.0, doc="s after the lift before KE checks"),
@@ -192,6 +194,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
         "min_collapse_steps": _steps(float(v["min_collapse_time"]), dt),
         "collapse_checks": max(1, math.ceil(float(v["collapse_max_time"]) / (check * dt))),
         "ke_threshold": p.ke_threshold,
+        "stop_vmax": float(v["stop_vmax"]),
         "thermo_every": check,
         "dump_every": _steps(float(v["dump_interval"]), dt),
     }

@@ -1,0 +1,71 @@
+"""Run-to-run scatter of a chain: pooled from every group of runs at the same parameters.
+
+Replicated runs (CCD centre points, refinement probes, verification runs) differ only in
+their random seeds, so their spread is the simulator's own noise. Pooling the within-group
+variances of all groups gives one standard deviation per run; from it follow the standard
+error of the verification mean and the number of verification runs a tolerance would need.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass
+
+import pandas as pd
+from scipy import stats
+
+from ricecal.plan import SEED_PARAMETERS
+
+
+@dataclass(frozen=True)
+class Scatter:
+    """Pooled run-to-run scatter and what it means for the verification."""
+
+    sd: float  # pooled standard deviation of one run
+    df: int  # its degrees of freedom (runs minus groups)
+    groups: int  # groups of replicated runs used
+    se_verification: float  # standard error of the verification mean
+    ci95_verification: tuple[float, float]  # 95 % interval of the verification mean
+    runs_for_tolerance: int | None  # verification runs for a 95 % half-width <= tolerance
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def pooled_sd(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str],
+              response: str) -> tuple[float, int, int]:
+    """Pooled within-group SD of ``response`` over runs with equal ``parameters``.
+
+    Random-seed columns are ignored when grouping; returns (sd, degrees of freedom, groups),
+    with sd nan when no parameter set was run twice.
+    """
+    frames = [f for f in ledgers if response in f and len(f)]
+    if not frames:
+        return float("nan"), 0, 0
+    data = pd.concat(frames, ignore_index=True)
+    data = data.drop_duplicates("run_dir") if "run_dir" in data else data
+    data = data[pd.to_numeric(data[response], errors="coerce").notna()]
+    keys = [p for p in parameters if p in data and p not in SEED_PARAMETERS]
+    sum_sq, dof, groups = 0.0, 0, 0
+    for _, group in data.groupby(keys, dropna=False) if keys else []:
+        values = group[response].astype(float)
+        if len(values) >= 2:
+            sum_sq += float(((values - values.mean()) ** 2).sum())
+            dof += len(values) - 1
+            groups += 1
+    return (math.sqrt(sum_sq / dof) if dof else float("nan")), dof, groups
+
+
+def verification_scatter(sd: float, dof: int, groups: int, verification: Sequence[float],
+                         target: float, tolerance: float) -> Scatter:
+    """Standard error and 95 % interval of the verification mean, runs a tolerance needs."""
+    n = len(verification)
+    mean = sum(verification) / n
+    if not dof or not math.isfinite(sd):
+        return Scatter(sd, dof, groups, float("nan"), (float("nan"), float("nan")), None)
+    t = float(stats.t.ppf(0.975, dof))
+    se = sd / math.sqrt(n)
+    half = tolerance * abs(target)
+    needed = max(1, math.ceil((t * sd / half) ** 2)) if half > 0 else None
+    return Scatter(sd, dof, groups, se, (mean - t * se, mean + t * se), needed)

@@ -1,0 +1,39 @@
+"""Pooled run-to-run scatter against hand-computed answers."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+import pytest
+
+from ricecal.chain.scatter import pooled_sd, verification_scatter
+
+
+def _ledger(rows):
+    return pd.DataFrame(rows, columns=["a", "b", "random_seed", "run_dir", "y"])
+
+
+def test_pooled_sd_groups_by_parameters_not_seeds():
+    # groups (a, b) = (1, 0): 1, 2, 3 (SS 2, df 2); (2, 0): 10, 14 (SS 8, df 1); (3, 0): single
+    first = _ledger([(1, 0, 11, "r1", 1.0), (1, 0, 13, "r2", 2.0), (2, 0, 17, "r3", 10.0)])
+    second = _ledger([(1, 0, 19, "r4", 3.0), (2, 0, 23, "r5", 14.0), (3, 0, 29, "r6", 5.0),
+                      (1, 0, 11, "r1", 1.0)])  # r1 again (a cached run seen twice): counted once
+    sd, dof, groups = pooled_sd([first, second], ["a", "b", "random_seed"], "y")
+    assert (dof, groups) == (3, 2)
+    assert sd == pytest.approx(math.sqrt(10 / 3))
+
+
+def test_pooled_sd_skips_unmeasured_runs_and_reports_unknown_without_replicates():
+    data = _ledger([(1, 0, 11, "r1", 1.0), (1, 0, 13, "r2", float("nan")), (2, 0, 17, "r3", 4.0)])
+    sd, dof, groups = pooled_sd([data], ["a", "b"], "y")
+    assert math.isnan(sd) and dof == 0 and groups == 0
+
+
+def test_verification_interval_and_runs_needed():
+    # sd 4 on 10 df, 4 runs at mean 40: se 2, t(0.975, 10) = 2.228139 (tables)
+    scatter = verification_scatter(4.0, 10, 3, [38.0, 42.0, 39.0, 41.0], 41.41, 0.02)
+    assert scatter.se_verification == pytest.approx(2.0)
+    assert scatter.ci95_verification[0] == pytest.approx(40 - 2.228139 * 2, abs=1e-5)
+    # (2.228139 * 4 / (0.02 * 41.41))^2 = 115.8 -> 116 runs
+    assert scatter.runs_for_tolerance == 116
