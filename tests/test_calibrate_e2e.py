@@ -40,6 +40,24 @@ def _check_record(record: dict, out: Path, response: str, target_key: str, targe
     assert (out / "surface" / "anova.txt").read_text().count("Source") == 2
 
 
+def _pooled_sd_from_folders(run_dirs: list[str], response: str) -> tuple[float, int]:
+    """Pooled SD over runs whose params.json agree except for their random seeds (jammed
+    beds, whose 90 degrees is a convention, left out)."""
+    groups: dict[str, list[float]] = {}
+    for d in run_dirs:
+        result = json.loads((Path(d) / "result.json").read_text())
+        responses = result.get("responses", {})
+        if response not in responses or responses.get("jammed") == 1:
+            continue
+        params = json.loads((Path(d) / "params.json").read_text())["params"]
+        key = json.dumps({k: v for k, v in params.items() if not k.startswith("random_seed")},
+                         sort_keys=True)
+        groups.setdefault(key, []).append(float(result["responses"][response]))
+    sum_sq = sum(float(np.sum((np.array(v) - np.mean(v)) ** 2)) for v in groups.values())
+    dof = sum(len(v) - 1 for v in groups.values())
+    return (np.sqrt(sum_sq / dof) if dof else float("nan")), dof
+
+
 def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     out = tmp_path / "friction"
     done = cli("calibrate", str(ROOT / "experiments" / "friction.yaml"), "--quick", "--out",
@@ -53,6 +71,11 @@ def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     ledger = pd.read_csv(out / "screen" / "ledger.csv")
     assert len(ledger) == 12  # the Plackett-Burman screen: 12 runs
     assert (out / "pile.png").is_file()
+    # run-to-run scatter: the CCD centre replicates and the 4 verification runs at least
+    sd, dof = _pooled_sd_from_folders(record["run_dirs"], "angle_deg")
+    assert record["scatter"]["df"] == dof and dof >= 1
+    assert record["scatter"]["sd"] == pytest.approx(sd)
+    assert isinstance(record["surface_fit"]["lack_of_fit"], dict | None)
 
 
 def test_bond_chain_quick_one_state(tmp_path: Path, cli) -> None:

@@ -37,3 +37,10 @@ def test_verification_interval_and_runs_needed():
     assert scatter.ci95_verification[0] == pytest.approx(40 - 2.228139 * 2, abs=1e-5)
     # (2.228139 * 4 / (0.02 * 41.41))^2 = 115.8 -> 116 runs
     assert scatter.runs_for_tolerance == 116
+
+
+def test_censored_runs_stay_out():
+    data = pd.DataFrame({"a": [1, 1, 1], "run_dir": ["r1", "r2", "r3"], "y": [40.0, 44.0, 90.0],
+                         "jammed": [0.0, 0.0, 1.0]})
+    sd, dof, groups = pooled_sd([data], ["a"], "y", censored="jammed")
+    assert (dof, groups) == (1, 1) and sd == pytest.approx(math.sqrt(8.0))

@@ -90,7 +90,8 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     verify = run_verify(ctx, spec.verify, point)
     rel_error = abs(verify.mean - target) / abs(target)
     scatter = verification_scatter(
-        *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response),
+        *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
+                   getattr(test, "censored_flag", None)),
         verify.responses, target, spec.verify.tolerance)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
@@ -115,7 +116,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         "surface_model": surface.model_note,
         "surface_fit": {"r2": surface.reduced.r2, "r2_adj": surface.reduced.r2_adj,
                         "r2_pred": surface.reduced.r2_pred,
-                        "lack_of_fit": surface.reduced.lack_of_fit},
+                        "lack_of_fit": surface.reduced.lack_of_fit()},
         "screen": None if screen is None else {
             "chosen": screen.chosen,
             "effects": screen.effects.to_dict("records"),

@@ -34,11 +34,12 @@ class Scatter:
 
 
 def pooled_sd(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str],
-              response: str) -> tuple[float, int, int]:
+              response: str, censored: str | None = None) -> tuple[float, int, int]:
     """Pooled within-group SD of ``response`` over runs with equal ``parameters``.
 
-    Random-seed columns are ignored when grouping; returns (sd, degrees of freedom, groups),
-    with sd nan when no parameter set was run twice.
+    Random-seed columns are ignored when grouping; runs whose ``censored`` column is 1 (their
+    response is a convention, e.g. a jammed bed's 90 degrees) are left out. Returns (sd,
+    degrees of freedom, groups), with sd nan when no parameter set was run twice.
     """
     frames = [f for f in ledgers if response in f and len(f)]
     if not frames:
@@ -46,6 +47,8 @@ def pooled_sd(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str],
     data = pd.concat(frames, ignore_index=True)
     data = data.drop_duplicates("run_dir") if "run_dir" in data else data
     data = data[pd.to_numeric(data[response], errors="coerce").notna()]
+    if censored and censored in data:
+        data = data[pd.to_numeric(data[censored], errors="coerce") != 1]
     keys = [p for p in parameters if p in data and p not in SEED_PARAMETERS]
     sum_sq, dof, groups = 0.0, 0, 0
     for _, group in data.groupby(keys, dropna=False) if keys else []:

@@ -44,7 +44,12 @@ def youngs_modulus(shear_modulus: float, poisson: float) -> float:
 
 
 class PhysicalTest(Protocol):
-    """A test the campaign can run without knowing which one it is."""
+    """A test the campaign can run without knowing which one it is.
+
+    Optional members: ``report_artifacts(run_dir, dest, target)`` (figures for a report) and
+    ``censored_flag`` (a response that is 1 when the main response is a convention, not a
+    measurement; such runs stay out of scatter estimates).
+    """
 
     name: str
     template: str

@@ -226,6 +226,7 @@ class StackingTest:
     name = "stacking"
     template = "stacking.in.j2"
     engine: Engine = "liggghts"
+    censored_flag = "jammed"  # a jammed bed's 90 degrees is a convention
 
     def parameters(self) -> Mapping[str, Parameter]:
         return PARAMETERS
