@@ -45,6 +45,8 @@ def _pooled_sd_from_folders(run_dirs: list[str], response: str) -> tuple[float, 
     beds, whose 90 degrees is a convention, left out)."""
     groups: dict[str, list[float]] = {}
     for d in run_dirs:
+        if not (Path(d) / "result.json").is_file():
+            continue  # an unmeasurable run (failure.json)
         result = json.loads((Path(d) / "result.json").read_text())
         responses = result.get("responses", {})
         if response not in responses or responses.get("jammed") == 1:

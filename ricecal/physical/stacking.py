@@ -94,7 +94,7 @@ JAMMED_OUTFLOW = 0.08
 PRESETS: dict[str, dict[str, Value]] = {
     "default": {},
     "quick": {"n_seeds": 150, "seed_spheres": 7, "box_depth_seeds": 1.5,
-              "min_collapse_time": 0.15, "collapse_max_time": 0.6},
+              "min_collapse_time": 0.15, "collapse_max_time": 0.6, "stop_vmax": 0.05},
     "paper_size": {"n_seeds": 1000},
 }
 
