@@ -89,8 +89,21 @@ def seed_data(path: Path, layout: str, nx: int = 10, ny: int = 10, nz: int = 10)
     return np.asarray(pairs)
 
 
+#: The fix the bond driver attaches its callback to (absent from the plain decks).
+BOND_FIX = "fix bonds all external pf/callback 1 1\n"
+#: Materials, contact model and time step of the two-type rice decks (matrix, bud).
+TWO_TYPE_MATERIALS = """fix m1 all property/global youngsModulus peratomtype 5e6 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-6
+"""
+
+
 def seed_deck(steps: int, bonded: bool) -> str:
-    fix = "fix bonds all external pf/callback 1 1\n" if bonded else ""
+    fix = BOND_FIX if bonded else ""
     return f"""atom_style granular
 atom_modify map array
 boundary f f f
@@ -173,7 +186,7 @@ def bonded_seed_files(folder: Path) -> dict[str, int]:
 def bonded_seed_deck(steps: int, bonded: bool) -> str:
     """Clamped matrix spheres (no integrator), free bud spheres; like templates/shear.in.j2
     no matrix-matrix and bud-bud contacts (bonded bud spheres overlap by design)."""
-    fix = "fix bonds all external pf/callback 1 1\n" if bonded else ""
+    fix = BOND_FIX if bonded else ""
     return f"""atom_style granular
 atom_modify map array
 boundary f f f
@@ -183,14 +196,7 @@ units si
 read_data seeds.data
 neighbor 0.0005 bin
 neigh_modify delay 0 exclude type {MATRIX_TYPE} {MATRIX_TYPE} exclude type {BUD_TYPE} {BUD_TYPE}
-fix m1 all property/global youngsModulus peratomtype 5e6 5e6
-fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-6
-group bud type {BUD_TYPE}
+{TWO_TYPE_MATERIALS}group bud type {BUD_TYPE}
 fix grav bud gravity 9.81 vector 0 0 -1
 fix floor bud wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix integ bud nve/sphere
@@ -248,7 +254,7 @@ def free_seed_files(folder: Path) -> dict[str, int]:
 def free_seed_deck(data: str, bonded: bool, runs: str) -> str:
     """The bed deck: every sphere integrated, contacts between seeds, floor and side walls;
     ``runs`` (gravity fix and run commands) ends it."""
-    fix = "fix bonds all external pf/callback 1 1\n" if bonded else ""
+    fix = BOND_FIX if bonded else ""
     wall = "wall/gran model hertz tangential history primitive type 1"
     return f"""atom_style hybrid granular molecular
 atom_modify map array
@@ -259,14 +265,7 @@ units si
 read_data {data}
 neighbor 0.0005 bin
 neigh_modify delay 0 exclude molecule all
-fix m1 all property/global youngsModulus peratomtype 5e6 5e6
-fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-6
-fix floor all {wall} zplane 0.0
+{TWO_TYPE_MATERIALS}fix floor all {wall} zplane 0.0
 fix ylo all {wall} yplane {-FREE_WALL_Y!r}
 fix yhi all {wall} yplane {FREE_WALL_Y!r}
 fix integ all nve/sphere

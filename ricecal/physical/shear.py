@@ -95,9 +95,6 @@ def _values(params: Mapping[str, Value]) -> dict[str, Value]:
     return with_defaults("shear", PARAMETERS, params)
 
 
-youngs = youngs_modulus
-
-
 def rayleigh_time(radius: float, density: float, shear_modulus: float, nu: float) -> float:
     """Rayleigh wave time of a sphere: pi R sqrt(rho / G) / (0.1631 nu + 0.8766)."""
     return math.pi * radius * math.sqrt(density / shear_modulus) / (0.1631 * nu + 0.8766)
@@ -252,8 +249,8 @@ def setup_text(params: Mapping[str, Value], p: ShearPlan) -> str:
     v = _values(params)
     rows = {
         "dt": p.dt,
-        "E_seed": youngs(float(v["seed_shear_modulus"]), float(v["seed_poisson"])),
-        "E_tool": youngs(float(v["tool_shear_modulus"]), float(v["tool_poisson"])),
+        "E_seed": youngs_modulus(float(v["seed_shear_modulus"]), float(v["seed_poisson"])),
+        "E_tool": youngs_modulus(float(v["tool_shear_modulus"]), float(v["tool_poisson"])),
         "n_checks": p.n_checks,
         "check_steps": p.check_steps,
         "out_every": p.output_steps,

@@ -112,13 +112,13 @@ class StackingPlan:
     nspheres: dict[str, int]
     counts: dict[str, int]
     ke_threshold: float
+    youngs_seed: float
+    youngs_wall: float
 
 
 def _values(params: Mapping[str, Value]) -> dict[str, Value]:
     return with_defaults("stacking", PARAMETERS, params)
 
-
-_youngs = youngs_modulus
 
 
 def hertz_contact_time(m_eff: float, r_eff: float, e_eff: float, v: float) -> float:
@@ -140,8 +140,8 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
     mean_vol = sum(vol[s] * counts[s] for s in counts) / sum(counts.values())
     box = size_box(int(v["n_seeds"]), mean_vol, dims.length, float(v["box_depth_seeds"]),
                    float(v["fill_aspect"]), insertion_height=2.0 * dims.length)
-    e_s = _youngs(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
-    e_w = _youngs(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
+    e_s = youngs_modulus(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
+    e_w = youngs_modulus(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
     nu_s, nu_w = float(v["seed_poisson"]), float(v["wall_poisson"])
     e_ss = 1.0 / (2 * (1 - nu_s**2) / e_s)
     e_sw = 1.0 / ((1 - nu_s**2) / e_s + (1 - nu_w**2) / e_w)
@@ -155,7 +155,7 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
     total_mass = sum(mass[s] * counts[s] for s in counts)
     ke_thr = 0.5 * total_mass * float(v["ke_vrms"]) ** 2
     return StackingPlan(box, float(v["dt_fraction"]) * t_c, t_c, mass, vol, n_par,
-                        {s: m.n_spheres for s, m in seeds.items()}, counts, ke_thr)
+                        {s: m.n_spheres for s, m in seeds.items()}, counts, ke_thr, e_s, e_w)
 
 
 def _steps(seconds: float, dt: float) -> int:
@@ -176,14 +176,12 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
     fall = math.sqrt(2 * b.wall_height / G)
     ins_time = n / float(v["insertion_rate"]) + ins_every * dt + fall
     lift_time = (b.wall_height + 0.005) / float(v["baffle_speed"])
-    e_s = _youngs(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
-    e_w = _youngs(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
     rows = {
         "xlo": -margin, "xhi": b.total_length + margin,
         "ylo": -margin, "yhi": b.depth + margin,
         "zlo": -margin, "zhi": 2 * b.wall_height + 0.02,
         "skin": float(v["neighbor_skin"]),
-        "E_seed": e_s, "E_wall": e_w,
+        "E_seed": p.youngs_seed, "E_wall": p.youngs_wall,
         "dt": dt,
         "ins_every": ins_every, "ins_extrude": extrude,
         "ins_seed": prime_seed("stacking", "insert", int(v["random_seed"])),
