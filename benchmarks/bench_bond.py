@@ -52,6 +52,7 @@ sys.path.insert(0, str(ROOT))
 
 from ricecal.bond import BondType, driver_path, write_bond_file  # noqa: E402
 from ricecal.bond.reference import PairSpec, run_lammps_pair  # noqa: E402
+from ricecal.seed import rigid  # noqa: E402
 from ricecal.seed.bonded import BUD_TYPE, MATRIX_TYPE, build_bonded_seed  # noqa: E402
 
 R, D, RHO = 1e-3, 2e-3, 1000.0
@@ -89,6 +90,13 @@ def seed_data(path: Path, layout: str, nx: int = 10, ny: int = 10, nz: int = 10)
     return np.asarray(pairs)
 
 
+#: Lines after atom_style shared by every deck here (bonds name atoms by id: map array).
+DECK_HEAD = """atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+"""
 #: The fix the bond driver attaches its callback to (absent from the plain decks).
 BOND_FIX = "fix bonds all external pf/callback 1 1\n"
 #: Materials, contact model and time step of the two-type rice decks (matrix, bud).
@@ -105,12 +113,7 @@ timestep 1e-6
 def seed_deck(steps: int, bonded: bool) -> str:
     fix = BOND_FIX if bonded else ""
     return f"""atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-read_data seeds.data
+{DECK_HEAD}read_data seeds.data
 neighbor 0.0005 bin
 neigh_modify delay 0
 fix m1 all property/global youngsModulus peratomtype 5e6
@@ -188,12 +191,7 @@ def bonded_seed_deck(steps: int, bonded: bool) -> str:
     no matrix-matrix and bud-bud contacts (bonded bud spheres overlap by design)."""
     fix = BOND_FIX if bonded else ""
     return f"""atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-read_data seeds.data
+{DECK_HEAD}read_data seeds.data
 neighbor 0.0005 bin
 neigh_modify delay 0 exclude type {MATRIX_TYPE} {MATRIX_TYPE} exclude type {BUD_TYPE} {BUD_TYPE}
 {TWO_TYPE_MATERIALS}group bud type {BUD_TYPE}
@@ -257,12 +255,7 @@ def free_seed_deck(data: str, bonded: bool, runs: str) -> str:
     fix = BOND_FIX if bonded else ""
     wall = "wall/gran model hertz tangential history primitive type 1"
     return f"""atom_style hybrid granular molecular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-read_data {data}
+{DECK_HEAD}read_data {data}
 neighbor 0.0005 bin
 neigh_modify delay 0 exclude molecule all
 {TWO_TYPE_MATERIALS}fix floor all {wall} zplane 0.0
@@ -293,6 +286,167 @@ def free_case(folder: Path, steps: int) -> dict[str, int]:
         (folder / f"bonded{n}.in").write_text(free_seed_deck("settled.data", True, runs))
         (folder / f"plain{n}.in").write_text(free_seed_deck("settled.data", False, runs))
     return sizes
+
+
+# ---- 1000 bonded rice seeds with rigid matrices: the paper's seed (meta-particle + bud) ----
+# The matrix of each seed is a fix multisphere body (as in the stacking deck), its 1-6 bud
+# spheres are free (nve/sphere) and bonded to the matrix tip and to each other
+# (ricecal.seed.rigid).  10 x 10 x 10 seeds on a lattice (x along the seed axis, the layers
+# shifted by half a pitch in y so that they nest), each body inserted in a small region of its
+# own with orientation template; the bed settles under 20 g with viscous damping, then 1 g, and
+# the timed windows run bonds on, off, off, on (ABBA, so that a drift of the bed cancels) in
+# the same process, from the same bed.
+
+RIGID_PITCH = (0.014, 2.7e-3, 2.45e-3)
+RIGID_SLACK = (0.5e-3, 0.2e-3, 0.2e-3)  # half sizes of each body's insertion region
+RIGID_SETTLE = (8000, 10000, 10000)  # steps at 20 g damped, at 1 g damped, at 1 g free
+#: A fix external whose callback never runs: the bonds are off, the deck is otherwise the same.
+BONDS_OFF = "fix bonds all external pf/callback 1000000000 1000000000\n"
+
+
+def primes(count: int, above: int = 10007) -> list[int]:
+    """The first ``count`` primes above ``above`` (LIGGGHTS random seeds)."""
+    found: list[int] = []
+    n = above
+    while len(found) < count:
+        if n % 2 and all(n % q for q in range(3, int(n**0.5) + 1, 2)):
+            found.append(n)
+        n += 1
+    return found
+
+
+def rigid_box(grid: tuple[int, int, int]) -> tuple[float, tuple[tuple[float, float], ...]]:
+    """Side-wall position (+-y) and simulation box of a lattice of ``grid`` seeds; the box leaves
+    room for the bodies' bounding spheres (LIGGGHTS inserts a body only inside the box)."""
+    nx, ny, nz = grid
+    px, py, pz = RIGID_PITCH
+    wall = (ny / 2 + 0.25) * py + 0.4e-3
+    return wall, ((-6e-3, 0.01 + nx * px), (-wall - 6e-3, wall + 6e-3), (-6e-3, 0.01 + nz * pz))
+
+
+def rigid_insertion(folder: Path, grid: tuple[int, int, int]) -> list:
+    """Matrix template, one region + insert/pack per body (insert.in); returns the seed kinds."""
+    kinds, _ = seed_kinds()
+    centers, radii = rigid.matrix_spheres(kinds[0])
+    (folder / "matrix.txt").write_text("".join(
+        f"{_f(x)} {_f(y)} {_f(z)} {_f(r)}\n" for (x, y, z), r in zip(centers, radii, strict=True)))
+    nx, ny, nz = grid
+    px, py, pz = RIGID_PITCH
+    lines, per_seed = [], []
+    seeds = primes(nx * ny * nz + 2)
+    for n, (i, j, k) in enumerate(np.ndindex(nx, ny, nz)):
+        shift = (0.25 if k % 2 else -0.25) * py
+        c = np.array([0.005 + i * px, (j - (ny - 1) / 2) * py + shift, 1.35e-3 + k * pz])
+        lo, hi = c - RIGID_SLACK, c + RIGID_SLACK
+        lines.append(f"region r{n} block {_f(lo[0])} {_f(hi[0])} {_f(lo[1])} {_f(hi[1])} "
+                     f"{_f(lo[2])} {_f(hi[2])} units box")
+        lines.append(f"fix i{n} all insert/pack seed {seeds[n + 2]} distributiontemplate pdd "
+                     f"insert_every once overlapcheck yes orientation template "
+                     f"particles_in_region 1 region r{n} ntry_mc 1000")
+        per_seed.append(kinds[n % len(kinds)])
+    lines += [f"unfix i{n}" for n in range(nx * ny * nz)]
+    (folder / "insert.in").write_text("\n".join(lines[: 2 * nx * ny * nz]) + "\n")
+    (folder / "uninsert.in").write_text("\n".join(lines[2 * nx * ny * nz:]) + "\n")
+    (folder / "seeds.txt").write_text(f"{seeds[0]} {seeds[1]}\n")
+    return per_seed
+
+
+def rigid_deck(box_line: str, body: str, grid: tuple[int, int, int]) -> str:
+    """Matrix bodies inserted after ``box_line`` (create_box or read_data), then ``body``."""
+    a, b = "${tseed}", "${dseed}"  # the template and distribution seeds (-var)
+    wall_y, box = rigid_box(grid)
+    wall = "wall/gran model hertz tangential history primitive type 1"
+    return f"""atom_style granular
+{DECK_HEAD}{box_line}
+neighbor 0.0005 bin
+neigh_modify delay 0 exclude type {BUD_TYPE} {BUD_TYPE}
+{TWO_TYPE_MATERIALS}fix pts all particletemplate/multisphere {a} atom_type {MATRIX_TYPE} &
+    density constant {_f(SEED_RHO)} nspheres 7 ntry 100000 spheres file matrix.txt scale 1.0 &
+    type 1
+fix pdd all particledistribution/discrete {b} 1 pts 1.0
+include insert.in
+fix integr all multisphere
+fix floor all {wall} zplane 0.0
+fix ylo all {wall} yplane {-wall_y!r}
+fix yhi all {wall} yplane {wall_y!r}
+fix xlo all {wall} xplane {box[0][0] + 1e-3!r}
+fix xhi all {wall} xplane {box[0][1] - 1e-3!r}
+thermo 1000
+{body}
+"""
+
+
+def read_matrix(dump: Path, n_bodies: int, first_id: int) -> np.ndarray:
+    """Matrix sphere positions (n_bodies, 7, 3) from the last frame of a LIGGGHTS dump."""
+    text = dump.read_text().split("ITEM: TIMESTEP")[-1].splitlines()
+    start = next(k for k, line in enumerate(text) if line.startswith("ITEM: ATOMS")) + 1
+    table = np.loadtxt(text[start:], ndmin=2)
+    table = table[np.argsort(table[:, 0])]
+    rows = table[(table[:, 0] >= first_id) & (table[:, 0] < first_id + 7 * n_bodies)]
+    if len(rows) != 7 * n_bodies:
+        raise RuntimeError(f"{dump}: {len(rows) // 7} of {n_bodies} matrix bodies inserted")
+    return rows[:, 2:5].reshape(n_bodies, 7, 3)
+
+
+def rigid_case(folder: Path, window: int, repeat: int, grid: tuple[int, int, int] = SEED_GRID,
+               settle: tuple[int, int, int] = RIGID_SETTLE) -> dict[str, float]:
+    """Two passes (ricecal.seed.rigid), settle, then bonded / plain windows alternating."""
+    folder.mkdir()
+    kinds = rigid_insertion(folder, grid)
+    tseed, dseed = (folder / "seeds.txt").read_text().split()
+    seed_vars = ["-var", "tseed", tseed, "-var", "dseed", dseed]
+    n = len(kinds)
+    (x0, x1), (y0, y1), (z0, z1) = rigid_box(grid)[1]
+    box = (f"region domain block {x0!r} {x1!r} {y0!r} {y1!r} {z0!r} {z1!r} units box\n"
+           "create_box 2 domain")
+    dump = ('dump d all custom 1 {0} id type x y z\n'
+            'dump_modify d format "%d %d %.17g %.17g %.17g"\nrun 1\nundump d')
+    (folder / "pass1.in").write_text(rigid_deck(box, dump.format("pass1.dump"), grid))
+    run(["liggghts", "-in", "pass1.in", *seed_vars, "-echo", "none", "-log", "pass1.log"],
+        folder)
+    shifts = rigid.matrix_translations(read_matrix(folder / "pass1.dump", n, 1), kinds[0])
+    buds = rigid.bud_spheres(kinds, shifts)
+    atoms = [f"{k + 1} {BUD_TYPE} {_f(2 * r)} {_f(SEED_RHO)} {_f(x)} {_f(y)} {_f(z)}"
+             for k, ((x, y, z), r) in enumerate(zip(buds.centers, buds.radii, strict=True))]
+    (folder / "buds.data").write_text(
+        f"bud spheres of {n} rigid seeds\n\n{len(atoms)} atoms\n2 atom types\n\n"
+        f"{x0!r} {x1!r} xlo xhi\n{y0!r} {y1!r} ylo yhi\n{z0!r} {z1!r} zlo zhi\n\n"
+        "Atoms\n\n" + "\n".join(atoms) + "\n")
+    _, bond = seed_kinds()
+    pairs = rigid.bond_pairs(kinds)
+    write_bond_file(folder / "bonds.txt", {1: bond}, pairs)
+    heavy, damped, free = settle
+    off = f"unfix bonds\n{BONDS_OFF}run {window}\nrun {window}\nunfix bonds\n{BOND_FIX}"
+    windows = "".join(f"run {window}\n{off}run {window}\n" for _ in range(repeat))  # ABBA
+    body = (f"group bud type {BUD_TYPE}\nfix budint bud nve/sphere\n{BOND_FIX}"
+            + dump.format("pass2.dump") + "\ninclude uninsert.in\n"
+            "variable ricecal_bonds string bonds.txt\n"
+            f"fix grav all gravity 196.2 vector 0 0 -1\nfix visc all viscous 1e-3\n"
+            f"run {heavy}\nunfix grav\nfix grav all gravity 9.81 vector 0 0 -1\n"
+            f"run {damped}\nunfix visc\nrun {free}\n"
+            + dump.format("settled.dump").replace("run 1", "run 0") + f"\n{windows}")
+    (folder / "pass2.in").write_text(rigid_deck("read_data buds.data", body, grid))
+    run([str(driver_path()), "-in", "pass2.in", *seed_vars, "-breaks", "breaks.csv", "-echo",
+         "none", "-log", "pass2.log"], folder)  # no -screen none: insert/pack prints to it
+    again = rigid.matrix_translations(read_matrix(folder / "pass2.dump", n, len(atoms) + 1),
+                                      kinds[0])
+    moved = float(np.abs(again - shifts).max())
+    if moved > 1e-9:
+        raise RuntimeError(f"{folder}: pass 2 put a matrix body {moved:.3g} m off pass 1")
+    loops = [float(t) for t, _ in LOOP.findall((folder / "pass2.log").read_text())]
+    blocks = np.reshape(loops[-4 * repeat:], (repeat, 4))  # on, off, off, on
+    on, off = blocks[:, [0, 3]].sum(axis=1) / 2, blocks[:, [1, 2]].sum(axis=1) / 2
+    broken = len((folder / "breaks.csv").read_text().splitlines()) - 1
+    if broken:
+        raise RuntimeError(f"{folder}: {broken} bonds broke (see breaks.csv)")
+    ratios = on / off
+    return {"case": "rice_rigid", "seeds": n, "spheres": len(atoms) + 7 * n,
+            "bonds": len(pairs), "steps": window, "repeat": repeat, "broken": broken,
+            "step_cpu_bonded_us": 1e6 * min(on) / window,
+            "step_cpu_plain_us": 1e6 * min(off) / window,
+            "ns_per_bond_step": 1e9 * (min(on) - min(off)) / window / len(pairs),
+            "ratio": min(on) / min(off), "ratio_median": float(np.median(ratios)),
+            "block_ratios": [round(float(r), 4) for r in ratios]}
 
 
 def loop_time(log: Path) -> float:
@@ -396,8 +550,10 @@ def bench_pair(folder: Path, steps: int, repeat: int) -> dict[str, float]:
             "loop_lammps_s": min(lammps), "ratio": min(ours) / min(lammps)}
 
 
-CASES = ("rice_free", "rice", "dense", "loose")
-TITLES = {"rice_free": "1000 free bonded rice seeds settled as a bed (use case)",
+CASES = ("rice_rigid", "rice_free", "rice", "dense", "loose")
+TITLES = {"rice_rigid": "1000 bonded rice seeds, rigid matrix (the paper's seed: multisphere "
+                        "matrix + 1-6 bonded bud spheres)",
+          "rice_free": "1000 free bonded rice seeds settled as a bed (use case)",
           "rice": "1000 bonded rice seeds (clamped 7-sphere matrix + 1-6 bonded bud spheres)",
           "dense": "1000 5-sphere chains, dense block",
           "loose": "1000 5-sphere chains, loose cloud"}
@@ -406,13 +562,16 @@ TITLES = {"rice_free": "1000 free bonded rice seeds settled as a bed (use case)"
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=3000, help="steps of the seed cases")
+    parser.add_argument("--window", type=int, default=3000,
+                        help="steps of each timed window of rice_rigid")
     parser.add_argument("--pair-steps", type=int, default=200000, help="steps of the pair case")
     parser.add_argument("--repeat", type=int, default=3, help="alternating repeats")
     parser.add_argument("--cases", nargs="*", choices=CASES, default=list(CASES))
     parser.add_argument("--json", type=Path, help="also write the figures to this file")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_bond_") as tmp:
-        cases = [bench_case(Path(tmp) / c, c, args.steps, args.repeat) for c in args.cases]
+        cases = [rigid_case(Path(tmp) / c, args.window, args.repeat) if c == "rice_rigid"
+                 else bench_case(Path(tmp) / c, c, args.steps, args.repeat) for c in args.cases]
         pair = bench_pair(Path(tmp), args.pair_steps, args.repeat)
     for case in cases:
         print(f"{TITLES[case['case']]}: {case['spheres']} spheres, {case['bonds']} bonds, "
@@ -421,6 +580,8 @@ def main() -> int:
               f"{case['step_cpu_plain_us']:.0f} us -> ratio {case['ratio']:.3f} (median of "
               f"{case['repeat']} alternating pairs {case['ratio_median']:.3f}; goal <= 1.15), "
               f"{case['ns_per_bond_step']:.0f} ns per bond and step")
+        if "block_ratios" in case:
+            print(f"  ratio of each on-off-off-on block: {case['block_ratios']}")
     print(f"two-sphere pair, {pair['steps']} steps, best of {pair['repeat']}: "
           "LIGGGHTS+ricecal-bond "
           f"{pair['loop_liggghts_ext_s']:.3f} s, LAMMPS BPM {pair['loop_lammps_s']:.3f} s "

@@ -69,7 +69,6 @@ void Driver::install_run_hook() {
 }
 
 void Driver::resolve_options() {
-  if (opt_.bonds.empty()) opt_.bonds = deck_var(lmp_, "ricecal_bonds");
   if (opt_.breaks.empty()) opt_.breaks = deck_var(lmp_, "ricecal_breaks");
   if (opt_.state.empty()) opt_.state = deck_var(lmp_, "ricecal_bondstate");
   if (opt_.forces.empty()) opt_.forces = deck_var(lmp_, "ricecal_bondforces");
@@ -98,11 +97,6 @@ void Driver::before_run() {
       throw BondError("ricecal-bond: the atom style must be granular/sphere (radius, omega)");
     if (atom->map_style == 0)
       throw BondError("ricecal-bond: the deck must set 'atom_modify map array' before the box");
-    if (!opt_.bonds.empty()) {
-      file_ = read_bond_file(opt_.bonds);
-      for (const BondDecl &d : file_.bonds) model_.add_declared(d, file_.path, atom);
-    }
-    formed_.assign(file_.forms.size(), false);
     breaks_out_ = open_out(opt_.breaks);
     breaks_out_ << "step,time,id1,id2,type,sigma,tau,mode\n";
     breaks_out_.flush();
@@ -113,6 +107,18 @@ void Driver::before_run() {
     }
     last_step_ = static_cast<long>(lmp_->update->ntimestep);
     started_ = true;
+  }
+  // The bond file is read at the first run at which it is named (-bonds: the first run; the
+  // deck variable ricecal_bonds: the first run after the deck defines it, e.g. once an
+  // insertion run has created the atoms it names).
+  if (!bonds_loaded_) {
+    if (opt_.bonds.empty()) opt_.bonds = deck_var(lmp_, "ricecal_bonds");
+    if (!opt_.bonds.empty()) {
+      file_ = read_bond_file(opt_.bonds);
+      for (const BondDecl &d : file_.bonds) model_.add_declared(d, file_.path, atom);
+      formed_.assign(file_.forms.size(), false);
+      bonds_loaded_ = true;
+    }
   }
   // (re)attach to the fix external named by -bondfix, or to the first one of the deck
   LAMMPS_NS::Modify *modify = lmp_->modify;

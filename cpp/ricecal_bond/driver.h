@@ -42,6 +42,7 @@ class Driver {
   LAMMPS_NS::LAMMPS *lmp_;
   Options opt_;
   bool started_ = false;
+  bool bonds_loaded_ = false;
   LAMMPS_NS::FixExternal *fix_ = nullptr;
   BondFile file_;
   std::vector<bool> formed_;

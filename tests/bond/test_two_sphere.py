@@ -162,3 +162,15 @@ def test_runs_split_by_include_and_loop_integrate_each_step_once(tmp_path, drive
              extra=["-screen", "none"], timeout=60)
     bond = read_bond_forces(tmp_path / "f.csv").iloc[0]
     assert rel(bond.fn, -SN * A * V * 1000 * DT) < 1e-3
+
+
+def test_bond_file_named_after_the_first_run_is_read_then(tmp_path, driver):
+    """A deck may name its bond file (variable ricecal_bonds) after a run that made its atoms:
+    the bonds start at the next run, stress-free at the positions of that moment."""
+    later = "run 300\nvariable ricecal_bonds string b.txt"
+    (tmp_path / "deck.in").write_text(sphere_deck(pair(v2=(V, 0, 0)), 500, extra=later))
+    write_bond_file(tmp_path / "b.txt", {1: unbreakable()}, [(1, 2)])
+    run_deck(tmp_path / "deck.in", tmp_path, forces=tmp_path / "f.csv",
+             extra=["-screen", "none"], timeout=60)
+    bond = read_bond_forces(tmp_path / "f.csv").iloc[0]
+    assert rel(bond.fn, -SN * A * V * 500 * DT) < 1e-3  # only the 500 steps after naming it
