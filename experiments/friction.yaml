@@ -17,7 +17,7 @@ quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (
   box_depth_seeds: 1.5
   min_collapse_time: 0.15
   collapse_max_time: 0.6
-  stop_vmax: 0.05        # 0.1 stops piles still moving: unmeasurable ascent runs
+  stop_vmax: 0.02        # of the pile; 0.05 (0.1 before the stop watched the pile only) left piles moving
 run: {timeout_s: 1800, retries: 1}
 # Plackett-Burman screen of the Table 1 contact parameters plus the seed-floor friction and
 # the surface moisture of sprouted seeds (cohesion). Seed-seed friction ranges sit below the

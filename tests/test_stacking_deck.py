@@ -106,8 +106,10 @@ def test_small_stacking_run_settles_inside_the_box(tmp_path) -> None:
     assert ke[-1, 2] < info["ke_threshold"]
     speed = np.linalg.norm(final[["vx", "vy", "vz"]].to_numpy(), axis=1)
     assert np.quantile(speed, 0.9) < 0.01
-    # the stop also waits for the fastest sphere (sphere speeds from the dump, not the deck's)
-    assert speed.max() < params["stop_vmax"]
+    # the stop also waits for the fastest sphere of the pile: the box and one seed length of
+    # run-out (sphere speeds from the dump, not the deck's)
+    pile = x < box["length"] + params.get("seed_length", PARAMETERS["seed_length"].default)
+    assert speed[pile].max() < params["stop_vmax"]
     # seeds left the box through the opened side: something lies right of the baffle
     assert (x > box["length"]).any()
     # the state mix came out as asked (sphere counts 12/13/15/17 tell the states apart)

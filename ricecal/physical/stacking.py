@@ -95,7 +95,7 @@ JAMMED_OUTFLOW = 0.08
 PRESETS: dict[str, dict[str, Value]] = {
     "default": {},
     "quick": {"n_seeds": 150, "seed_spheres": 7, "box_depth_seeds": 1.5,
-              "min_collapse_time": 0.15, "collapse_max_time": 0.6, "stop_vmax": 0.05},
+              "min_collapse_time": 0.15, "collapse_max_time": 0.6, "stop_vmax": 0.02},
     "paper_size": {"n_seeds": 1000},
 }
 
@@ -194,6 +194,9 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
         "collapse_checks": max(1, math.ceil(float(v["collapse_max_time"]) / (check * dt))),
         "ke_threshold": p.ke_threshold,
         "stop_vmax": float(v["stop_vmax"]),
+        # the stop watches the pile: the box and one seed length of run-out beyond the baffle
+        # (a seed rolling away on the run-out floor does not change the pile)
+        "pile_xmax": b.length + float(v["seed_length"]),
         "thermo_every": check,
         "dump_every": _steps(float(v["dump_interval"]), dt),
     }
