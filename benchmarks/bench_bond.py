@@ -52,8 +52,10 @@ sys.path.insert(0, str(ROOT))
 
 from ricecal.bond import BondType, driver_path, write_bond_file  # noqa: E402
 from ricecal.bond.reference import PairSpec, run_lammps_pair  # noqa: E402
+from ricecal.parse.dump import read_last_frame  # noqa: E402
 from ricecal.seed import rigid  # noqa: E402
 from ricecal.seed.bonded import BUD_TYPE, MATRIX_TYPE, build_bonded_seed  # noqa: E402
+from ricecal.seeds import first_primes  # noqa: E402
 
 R, D, RHO = 1e-3, 2e-3, 1000.0
 SPHERES_PER_SEED = 5
@@ -299,20 +301,11 @@ def free_case(folder: Path, steps: int) -> dict[str, int]:
 
 RIGID_PITCH = (0.014, 2.7e-3, 2.45e-3)
 RIGID_SLACK = (0.5e-3, 0.2e-3, 0.2e-3)  # half sizes of each body's insertion region
+#: Spheres of the rigid matrix template (the same for every state).
+RIGID_MATRIX_SPHERES = len(build_bonded_seed(SEED_STATES[0]).matrix_ids)
 RIGID_SETTLE = (8000, 10000, 10000)  # steps at 20 g damped, at 1 g damped, at 1 g free
 #: A fix external whose callback never runs: the bonds are off, the deck is otherwise the same.
 BONDS_OFF = "fix bonds all external pf/callback 1000000000 1000000000\n"
-
-
-def primes(count: int, above: int = 10007) -> list[int]:
-    """The first ``count`` primes above ``above`` (LIGGGHTS random seeds)."""
-    found: list[int] = []
-    n = above
-    while len(found) < count:
-        if n % 2 and all(n % q for q in range(3, int(n**0.5) + 1, 2)):
-            found.append(n)
-        n += 1
-    return found
 
 
 def rigid_box(grid: tuple[int, int, int]) -> tuple[float, tuple[tuple[float, float], ...]]:
@@ -333,7 +326,7 @@ def rigid_insertion(folder: Path, grid: tuple[int, int, int]) -> list:
     nx, ny, nz = grid
     px, py, pz = RIGID_PITCH
     lines, per_seed = [], []
-    seeds = primes(nx * ny * nz + 2)
+    seeds = first_primes(nx * ny * nz + 2)
     for n, (i, j, k) in enumerate(np.ndindex(nx, ny, nz)):
         shift = (0.25 if k % 2 else -0.25) * py
         c = np.array([0.005 + i * px, (j - (ny - 1) / 2) * py + shift, 1.35e-3 + k * pz])
@@ -361,8 +354,8 @@ def rigid_deck(box_line: str, body: str, grid: tuple[int, int, int]) -> str:
 neighbor 0.0005 bin
 neigh_modify delay 0 exclude type {BUD_TYPE} {BUD_TYPE}
 {TWO_TYPE_MATERIALS}fix pts all particletemplate/multisphere {a} atom_type {MATRIX_TYPE} &
-    density constant {_f(SEED_RHO)} nspheres 7 ntry 100000 spheres file matrix.txt scale 1.0 &
-    type 1
+    density constant {_f(SEED_RHO)} nspheres {RIGID_MATRIX_SPHERES} ntry 100000 &
+    spheres file matrix.txt scale 1.0 type 1
 fix pdd all particledistribution/discrete {b} 1 pts 1.0
 include insert.in
 fix integr all multisphere
@@ -377,15 +370,13 @@ thermo 1000
 
 
 def read_matrix(dump: Path, n_bodies: int, first_id: int) -> np.ndarray:
-    """Matrix sphere positions (n_bodies, 7, 3) from the last frame of a LIGGGHTS dump."""
-    text = dump.read_text().split("ITEM: TIMESTEP")[-1].splitlines()
-    start = next(k for k, line in enumerate(text) if line.startswith("ITEM: ATOMS")) + 1
-    table = np.loadtxt(text[start:], ndmin=2)
-    table = table[np.argsort(table[:, 0])]
-    rows = table[(table[:, 0] >= first_id) & (table[:, 0] < first_id + 7 * n_bodies)]
-    if len(rows) != 7 * n_bodies:
-        raise RuntimeError(f"{dump}: {len(rows) // 7} of {n_bodies} matrix bodies inserted")
-    return rows[:, 2:5].reshape(n_bodies, 7, 3)
+    """Matrix sphere positions (n_bodies, spheres per body, 3) from the last frame of a dump."""
+    per_body = RIGID_MATRIX_SPHERES
+    atoms = read_last_frame(dump).atoms.sort_values("id")
+    rows = atoms[(atoms["id"] >= first_id) & (atoms["id"] < first_id + per_body * n_bodies)]
+    if len(rows) != per_body * n_bodies:
+        raise RuntimeError(f"{dump}: {len(rows) // per_body} of {n_bodies} matrix bodies inserted")
+    return rows[["x", "y", "z"]].to_numpy().reshape(n_bodies, per_body, 3)
 
 
 def rigid_case(folder: Path, window: int, repeat: int, grid: tuple[int, int, int] = SEED_GRID,

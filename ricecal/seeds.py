@@ -20,6 +20,14 @@ def _primes() -> np.ndarray:
     return primes[primes > 10_000]
 
 
+def first_primes(count: int) -> list[int]:
+    """The ``count`` smallest primes above 10000 (distinct LIGGGHTS seeds)."""
+    primes = _primes()
+    if count > len(primes):
+        raise ValueError(f"first_primes: at most {len(primes)}, asked for {count}")
+    return [int(q) for q in primes[:count]]
+
+
 def prime_seed(*keys: object) -> int:
     """A prime in (10000, 400000) determined by ``keys`` (same keys, same prime)."""
     digest = hashlib.sha256(repr(keys).encode()).digest()

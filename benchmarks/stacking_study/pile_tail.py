@@ -17,21 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ricecal.parse.dump import iter_frames
+
 SEED_LENGTH = 0.0094
 STOP_VMAX = 0.01
-
-
-def frames(dump: Path):
-    """(step, x, speed) of each non-empty frame of a LIGGGHTS custom dump."""
-    for frame in dump.read_text().split("ITEM: TIMESTEP\n")[1:]:
-        lines = frame.splitlines()
-        start = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-        if len(lines) <= start:
-            continue
-        header = lines[start - 1].split()[2:]
-        table = np.loadtxt(lines[start:], ndmin=2)
-        v = table[:, [header.index(c) for c in ("vx", "vy", "vz")]]
-        yield int(lines[0]), table[:, header.index("x")], np.linalg.norm(v, axis=1)
 
 
 def tail(run: Path) -> tuple[float, float, float]:
@@ -41,8 +30,14 @@ def tail(run: Path) -> tuple[float, float, float]:
     lift = float(re.search(r"RICECAL settled time ([0-9.eE+-]+)", marks).group(1))
     stop = float(re.search(r"RICECAL collapsed time ([0-9.eE+-]+)", marks).group(1))
     quiet = stop
-    history = [(step * plan["dt"], speed[x < plan["box"]["length"] + SEED_LENGTH].max())
-               for step, x, speed in frames(run / "stacking.dump")]
+    history = []
+    for frame in iter_frames(run / "stacking.dump"):
+        atoms = frame.atoms
+        if not len(atoms):
+            continue
+        speed = np.linalg.norm(atoms[["vx", "vy", "vz"]].to_numpy(), axis=1)
+        pile = (atoms["x"] < plan["box"]["length"] + SEED_LENGTH).to_numpy()
+        history.append((frame.timestep * plan["dt"], speed[pile].max()))
     for t, vmax in reversed(history):
         if t < lift + 0.3 or vmax >= STOP_VMAX:
             break

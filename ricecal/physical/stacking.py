@@ -89,16 +89,6 @@ STATE_KEYS = {s: f"mix_{s}" for s in STATES}
 JAMMED_ANGLE = 90.0
 JAMMED_OUTFLOW = 0.08
 
-#: Measured presets (docs/stacking.md): overrides of the defaults. "default" is the
-#: defaults themselves (600 seeds x 11 stations, G = Table 1 / 50, ~2 min of one core);
-#: "quick" is a 150-seed smoke run (~20 s) whose bed is too small for a meaningful angle.
-PRESETS: dict[str, dict[str, Value]] = {
-    "default": {},
-    "quick": {"n_seeds": 150, "seed_spheres": 7, "box_depth_seeds": 1.5,
-              "min_collapse_time": 0.15, "collapse_max_time": 0.6, "stop_vmax": 0.02},
-    "paper_size": {"n_seeds": 1000},
-}
-
 
 @dataclass(frozen=True)
 class StackingPlan:

@@ -29,11 +29,10 @@ from ricecal.seed.bonded import BondedSeed
 
 @dataclass(frozen=True)
 class BudSpheres:
-    """Bud spheres of a bed of seeds: positions (m), radii (m), and the seed of each."""
+    """Bud spheres of a bed of seeds, seed by seed: positions (m) and radii (m)."""
 
     centers: np.ndarray
     radii: np.ndarray
-    seed: np.ndarray
 
 
 def matrix_spheres(kind: BondedSeed) -> tuple[np.ndarray, np.ndarray]:
@@ -64,13 +63,12 @@ def bud_spheres(kinds: list[BondedSeed], shifts: np.ndarray) -> BudSpheres:
     """The bud spheres of seed ``k`` (kind ``kinds[k]``) on the body shifted by ``shifts[k]``."""
     if len(kinds) != len(shifts):
         raise RicecalError(f"bud spheres: {len(kinds)} seeds but {len(shifts)} bodies")
-    centers, radii, seed = [], [], []
-    for k, (kind, shift) in enumerate(zip(kinds, shifts, strict=True)):
+    centers, radii = [], []
+    for kind, shift in zip(kinds, shifts, strict=True):
         bud = kind.seed.is_bud
         centers.append(kind.seed.centers[bud] + shift)
         radii.append(kind.seed.radii[bud])
-        seed.append(np.full(int(bud.sum()), k))
-    return BudSpheres(np.vstack(centers), np.concatenate(radii), np.concatenate(seed))
+    return BudSpheres(np.vstack(centers), np.concatenate(radii))
 
 
 def bond_pairs(kinds: list[BondedSeed]) -> np.ndarray:

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from ricecal.errors import RicecalError
+from ricecal.parse.dump import read_last_frame
 from ricecal.seed import rigid
 from ricecal.seed.bonded import build_bonded_seed
 
@@ -23,6 +24,12 @@ STATES = ("broken_breast", "bud1", "bud2", "bud3")
 def kinds(n: int) -> list:
     models = [build_bonded_seed(s) for s in STATES]
     return [models[k % 4] for k in range(n)]
+
+
+def template_lengths(seeds: list) -> np.ndarray:
+    """Length of every bond of ``seeds`` in the seed model itself."""
+    return np.concatenate([np.linalg.norm(k.seed.centers[k.pairs[:, 0]] -
+                                          k.seed.centers[k.pairs[:, 1]], axis=1) for k in seeds])
 
 
 def test_translations_of_shifted_bodies_and_rotated_body_is_refused():
@@ -45,9 +52,7 @@ def test_bond_pairs_join_the_spheres_the_seed_model_joins():
     pairs = rigid.bond_pairs(seeds)
     assert len(pairs) == sum(len(k.pairs) for k in seeds)
     got = np.linalg.norm(atoms[pairs[:, 0] - 1] - atoms[pairs[:, 1] - 1], axis=1)
-    want = np.concatenate([np.linalg.norm(k.seed.centers[k.pairs[:, 0]] -
-                                          k.seed.centers[k.pairs[:, 1]], axis=1) for k in seeds])
-    np.testing.assert_allclose(got, want, rtol=1e-12)
+    np.testing.assert_allclose(got, template_lengths(seeds), rtol=1e-12)
 
 
 @pytest.mark.liggghts
@@ -62,17 +67,12 @@ def test_buds_stay_on_their_settling_rigid_matrices(tmp_path, driver):
     case = bench_bond.rigid_case(tmp_path / "bed", 100, 1, grid=grid, settle=(3000, 3000, 1000))
     assert case["broken"] == 0 and case["seeds"] == 8
     seeds = kinds(8)
-    dump = (tmp_path / "bed" / "settled.dump").read_text().split("ITEM: TIMESTEP")[-1]
-    lines = dump.splitlines()
-    start = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    table = np.loadtxt(lines[start:])
-    xyz = table[np.argsort(table[:, 0])][:, 2:5]
+    atoms = read_last_frame(tmp_path / "bed" / "settled.dump").atoms.sort_values("id")
+    xyz = atoms[["x", "y", "z"]].to_numpy()
     n_bud = sum(int(k.seed.is_bud.sum()) for k in seeds)
     first = bench_bond.read_matrix(tmp_path / "bed" / "pass1.dump", 8, 1)
     settled = xyz[n_bud:].reshape(8, 7, 3)
     assert np.abs(settled - first).max() > 2e-4  # the bodies did fall and move
     pairs = rigid.bond_pairs(seeds)
     got = np.linalg.norm(xyz[pairs[:, 0] - 1] - xyz[pairs[:, 1] - 1], axis=1)
-    want = np.concatenate([np.linalg.norm(k.seed.centers[k.pairs[:, 0]] -
-                                          k.seed.centers[k.pairs[:, 1]], axis=1) for k in seeds])
-    np.testing.assert_allclose(got, want, atol=1e-6)
+    np.testing.assert_allclose(got, template_lengths(seeds), atol=1e-6)
