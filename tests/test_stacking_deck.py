@@ -11,14 +11,14 @@ import numpy as np
 import pytest
 
 from ricecal.errors import RicecalError
-from ricecal.parse.dump import read_last_frame
+from ricecal.parse.dump import iter_frames, read_last_frame
 from ricecal.physical.stacking import PARAMETERS, StackingTest, plan
 from ricecal.render import render_deck
 from ricecal.seed import build_seed
 
 SMALL = {
     "n_seeds": 60,
-    "box_depth_seeds": 1.5,
+    "box_depth_seeds": 2.0,
     "seed_shear_modulus": 2.16e6,
     "wall_shear_modulus": 4.7e6,
     "insertion_rate": 3000.0,
@@ -38,6 +38,31 @@ def test_parameters_declare_defaults_inside_their_ranges() -> None:
 def test_unknown_parameter_is_refused() -> None:
     with pytest.raises(RicecalError, match="unknown"):
         plan({"n_seed": 10})
+
+
+@pytest.mark.parametrize("depth_seeds", [2.0, 3.0])
+def test_a_randomly_rotated_seed_inserted_on_the_face_clears_the_walls(depth_seeds) -> None:
+    """LIGGGHTS keeps the body's bounding sphere (radius >= half its length) round its centroid
+    inside the insertion volume: at the corners of that region, seeds of every state in
+    2000 random rotations each must stay between the walls."""
+    from scipy.spatial.transform import Rotation
+
+    from ricecal.seed.volume import union_volume_mc
+
+    box = plan({"box_depth_seeds": depth_seeds}).box
+    ix, iy = 0.05 * box.length + box.insertion_inset, 0.05 * box.depth + box.insertion_inset
+    matrices = Rotation.random(2000, random_state=7).as_matrix()
+    for state in ("broken_breast", "bud1", "bud2", "bud3"):
+        seed = build_seed(state, PARAMETERS["seed_spheres"].default)
+        _, centroid = union_volume_mc(seed.centers, seed.radii, samples=300_000, seed=5)
+        half = 0.5 * float((seed.centers[:, 0] + seed.radii).max()
+                           - (seed.centers[:, 0] - seed.radii).min())
+        offsets = np.einsum("kij,nj->kni", matrices, seed.centers - centroid)
+        reach_lo = (offsets - seed.radii[None, :, None]).min(axis=(0, 1))
+        reach_hi = (offsets + seed.radii[None, :, None]).max(axis=(0, 1))
+        # centroid at the region's corners: face edge moved in by the bounding radius
+        assert ix + half + reach_lo[0] >= 0 and box.length - ix - half + reach_hi[0] <= box.length
+        assert iy + half + reach_lo[1] >= 0 and box.depth - iy - half + reach_hi[1] <= box.depth
 
 
 def test_time_step_is_a_fraction_of_the_hertz_contact_time() -> None:
@@ -78,7 +103,7 @@ def test_prepare_writes_only_files_the_deck_names(tmp_path) -> None:
 @pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
 def test_small_stacking_run_settles_inside_the_box(tmp_path) -> None:
     test = StackingTest()
-    params = {k: p.default for k, p in PARAMETERS.items()} | SMALL
+    params = {k: p.default for k, p in PARAMETERS.items()} | SMALL | {"dump_interval": 0.01}
     test.prepare(params, tmp_path)
     (tmp_path / "in.stacking").write_text(render_deck(test.template, params, PARAMETERS))
     proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
@@ -115,6 +140,30 @@ def test_small_stacking_run_settles_inside_the_box(tmp_path) -> None:
     # the state mix came out as asked (sphere counts 12/13/15/17 tell the states apart)
     counts = final.groupby("mol").size().value_counts()
     assert counts.get(15, 0) >= counts.get(12, 0)  # bud2 (40 %) more often than bb (10 %)
+    # seeds enter at random orientations: the long axis of a uniformly random rotation is
+    # uniform on the sphere, so its |cosine| with each box axis averages 1/2 (SD 1/sqrt(12));
+    # measured on each seed while it still falls freely at the insertion speed
+    axes = _free_fall_axes(tmp_path / "stacking.dump", params["insertion_velocity"])
+    assert len(axes) >= 50
+    four_se = 4 / math.sqrt(12 * len(axes))
+    assert np.abs(axes).mean(axis=0) == pytest.approx([0.5, 0.5, 0.5], abs=four_se)
+
+
+def _free_fall_axes(dump, v_insert: float) -> np.ndarray:
+    """Long axis (principal axis of its spheres) of each seed in its first dump frame, for
+    seeds that are still falling at no less than the insertion speed (nothing hit yet)."""
+    axes: dict[int, np.ndarray] = {}
+    for frame in iter_frames(dump):
+        for mol, body in frame.atoms.groupby("mol"):
+            if mol in axes:
+                continue
+            axes[mol] = np.full(3, np.nan)
+            if (body["vz"] > -v_insert * 0.99).any():
+                continue
+            centred = body[["x", "y", "z"]].to_numpy() - body[["x", "y", "z"]].mean().to_numpy()
+            axes[mol] = np.linalg.eigh(centred.T @ centred)[1][:, -1]
+    found = np.array(list(axes.values()))
+    return found[~np.isnan(found).any(axis=1)]
 
 
 def _write_dump(path, pos: np.ndarray, radius: float) -> None:
@@ -150,4 +199,26 @@ def test_responses_measure_a_known_wedge(tmp_path) -> None:
 
 def test_responses_name_a_missing_run(tmp_path) -> None:
     with pytest.raises(RicecalError, match="final.dump"):
+        StackingTest().responses(tmp_path)
+
+
+@pytest.mark.parametrize(("log_text", "message"), [
+    (None, "were not inserted"),
+    ("INFO: Particle insertion ins: inserted 300 particle templates (mass 1e-4) at step 5\n"
+     "INFO: Particle insertion ins: inserted 300 particle templates (mass 1e-4) at step 9\n",
+     "left the domain before the baffle was lifted"),
+])
+def test_a_bed_short_of_seeds_is_refused_with_its_cause(tmp_path, log_text, message) -> None:
+    """300 seeds in the bed of 600 asked: not inserted (no log says otherwise) or blown away
+    (the log counts all 600 inserted)."""
+    pts = np.column_stack([np.repeat(np.arange(300) * 1e-3, 4), np.full(1200, 5e-3),
+                           np.tile(np.arange(4) * 1e-3, 300) + 1e-3])
+    _write_dump(tmp_path / "final.dump", pts, 0.5e-3)
+    _write_dump(tmp_path / "settled.dump", pts, 0.5e-3)
+    (tmp_path / "stacking_plan.json").write_text(json.dumps(
+        {"box": {"length": 0.03, "depth": 0.01, "run_out": 0.3},
+         "counts": {"bud1": 600}, "nspheres": {"bud1": 4}}))
+    if log_text is not None:
+        (tmp_path / "log.liggghts").write_text(log_text)
+    with pytest.raises(RicecalError, match=f"300 of 600 seeds {message}"):
         StackingTest().responses(tmp_path)

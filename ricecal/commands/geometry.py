@@ -11,11 +11,10 @@ from ricecal.geometry import (
     check_mesh,
     holding_cylinder,
     shear_blade,
-    size_box,
     write_stl,
 )
-from ricecal.seed import DEFAULT_MIX, SeedDimensions, build_seed
-from ricecal.seed.volume import union_volume_mc
+from ricecal.physical.stacking import PARAMETERS, plan
+from ricecal.render import check_value
 
 NAME = "geometry"
 HELP = "write the STL meshes of the stacking box (sized from the seed count) and shear tools"
@@ -24,7 +23,8 @@ HELP = "write the STL meshes of the stacking box (sized from the seed count) and
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", default="geometry", help="output folder (default geometry/)")
     parser.add_argument("--seeds", type=int, default=600, help="seed count the box holds")
-    parser.add_argument("--spheres", type=int, default=7, help="matrix spheres per seed")
+    parser.add_argument("--spheres", type=int, default=PARAMETERS["seed_spheres"].default,
+                        help="matrix sphere stations per seed (default: the deck's)")
     parser.add_argument("--depth-seeds", type=float, default=3.0,
                         help="box depth in seed lengths")
     parser.add_argument("--aspect", type=float, default=1.0, help="bed height / box length")
@@ -32,14 +32,11 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    dims = SeedDimensions()
-    mix = DEFAULT_MIX.normalised()
-    volume = 0.0
-    for state, frac in mix.items():
-        seed = build_seed(state, args.spheres, 1, dims)
-        volume += frac * union_volume_mc(seed.centers, seed.radii, samples=100_000)[0]
-    box = size_box(args.seeds, volume, dims.length, args.depth_seeds, args.aspect,
-                   insertion_height=2.0 * dims.length)
+    chosen = {"n_seeds": args.seeds, "seed_spheres": args.spheres,
+              "box_depth_seeds": args.depth_seeds, "fill_aspect": args.aspect}
+    for name, value in chosen.items():
+        check_value(name, value, PARAMETERS[name])
+    box = plan(chosen).box
     meshes = {f"stacking_{k}": m for k, m in build_stacking_box(box).items()}
     meshes["shear_blade"] = shear_blade()
     meshes["holding_cylinder"] = holding_cylinder()

@@ -25,11 +25,15 @@ class BoxDims:
     fill_height: float  # expected bed height after settling
     wall_height: float  # walls and baffle height (insertion face just below)
     run_out: float  # floor length to the right of the baffle
+    insertion_inset: float = 0.0  # extra inset of the insertion face from the walls
 
     def __post_init__(self) -> None:
         for name in ("length", "depth", "fill_height", "wall_height", "run_out"):
             if not getattr(self, name) > 0:
                 raise RicecalError(f"box.{name}: must be positive, got {getattr(self, name)}")
+        if not 0 <= self.insertion_inset < 0.45 * min(self.length, self.depth):
+            raise RicecalError(f"box.insertion_inset: {self.insertion_inset} leaves no insertion "
+                               "face (box too small for a rotated seed: deepen the box)")
         if self.wall_height <= self.fill_height:
             raise RicecalError("box.wall_height: must exceed the fill height")
 
@@ -47,6 +51,7 @@ def size_box(
     packing: float = 0.40,
     insertion_height: float | None = None,
     min_length_seeds: float = 2.5,
+    insertion_inset: float = 0.0,
 ) -> BoxDims:
     """Size the box so that ``n_seeds`` fill it to ``aspect`` x its length.
 
@@ -57,7 +62,8 @@ def size_box(
     lengths (few seeds then give a shallower bed). The wall height leaves
     ``insertion_height`` (default 1.5 seed lengths) above the bed for the insertion
     volume; the run-out is long enough for a pile down to 20 degrees:
-    ``fill_height / tan(20) - length / 2`` plus two seed lengths.
+    ``fill_height / tan(20) - length / 2`` plus two seed lengths. ``insertion_inset``
+    moves the insertion face further from the walls (see :class:`BoxDims`).
     """
     if n_seeds < 1 or seed_volume <= 0 or seed_length <= 0:
         raise RicecalError("box sizing: need n_seeds >= 1 and positive seed size")
@@ -71,14 +77,15 @@ def size_box(
     fill = bed / (depth * length)
     ins = 1.5 * seed_length if insertion_height is None else insertion_height
     run_out = max(fill / math.tan(math.radians(20.0)) - 0.5 * length, length) + 2 * seed_length
-    return BoxDims(length, depth, fill, fill + ins, run_out)
+    return BoxDims(length, depth, fill, fill + ins, run_out, insertion_inset)
 
 
 def build_stacking_box(d: BoxDims) -> dict[str, TriMesh]:
     """Meshes ``floor``, ``walls`` (left, front, back, end stop), ``baffle``, ``insertion``.
 
     The insertion face is a horizontal rectangle slightly below the wall tops, inset by
-    5 % of the box size, normal pointing down (the insertion direction).
+    5 % of the box size plus ``insertion_inset``, normal pointing down (the insertion
+    direction).
     """
     lx, dy, hz, xe = d.length, d.depth, d.wall_height, d.total_length
     floor = rectangle((0, 0, 0), (0, dy, 0), (xe, 0, 0))  # normal -z
@@ -87,7 +94,7 @@ def build_stacking_box(d: BoxDims) -> dict[str, TriMesh]:
     back = rectangle((0, dy, 0), (0, 0, hz), (xe, 0, 0))  # +y
     end = rectangle((xe, 0, 0), (0, dy, 0), (0, 0, hz))  # +x
     baffle = rectangle((lx, 0, 0), (0, dy, 0), (0, 0, hz))  # +x
-    ix, iy = 0.05 * lx, 0.05 * dy
+    ix, iy = 0.05 * lx + d.insertion_inset, 0.05 * dy + d.insertion_inset
     zi = hz - 0.02 * hz
     insertion = rectangle((ix, iy, zi), (0, dy - 2 * iy, 0), (lx - 2 * ix, 0, 0))  # -z
     return {

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+import re
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,7 +23,7 @@ from ricecal.geometry.stacking_box import BoxDims
 from ricecal.physical.base import Engine, Parameter, Value, with_defaults, youngs_modulus
 from ricecal.physical.deckvars import variable_lines
 from ricecal.seed import STATES, BatchMix, SeedDimensions, build_seed, contact_multiplicity
-from ricecal.seed.files import metrics, write_parts, write_sphere_table
+from ricecal.seed.files import SeedMetrics, metrics, write_parts, write_sphere_table
 from ricecal.seeds import prime_seed
 
 G = 9.81
@@ -62,6 +63,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("cohesion_energy_wall", 0.0, 0.0, 1.0e5, doc="SJKR cohesion seed-wall/floor J/m^3"),
     _P("insertion_rate", 1500.0, 100.0, 20000.0, doc="seeds per second"),
     _P("insertion_velocity", 1.0, 0.0, 3.0, doc="downward insertion speed m/s"),
+    _P("insertion_orientation", "random", choices=("random", "template"),
+       doc="random: each seed inserted at a uniformly random rotation (as poured); "
+           "template: every seed along +x (docs/stacking.md round J)"),
     _P("baffle_speed", 1.0, 0.01, 2.0, doc="baffle lifting speed m/s"),
     _P("box_depth_seeds", 3.0, 1.5, 8.0, doc="box depth in matrix lengths"),
     _P("fill_aspect", 1.0, 0.4, 2.5, doc="bed height / box length"),
@@ -88,6 +92,20 @@ STATE_KEYS = {s: f"mix_{s}" for s in STATES}
 #: ``jammed`` = 1, so a design still gets a number (the steepest possible pile).
 JAMMED_ANGLE = 90.0
 JAMMED_OUTFLOW = 0.08
+#: Largest fraction of the requested seeds a run may fail to insert and still be measured.
+MISSING_SEEDS = 0.02
+
+
+def _rotation_inset(seeds: Iterable[SeedMetrics], orientation: str) -> float:
+    """Extra inset of the insertion face so a randomly rotated seed clears the walls.
+
+    LIGGGHTS keeps each body's bounding sphere (radius at least half the seed length) inside
+    the insertion volume, but around the body's centroid, and a seed reaches further from
+    its centroid at the bud end: the face moves in by that excess plus 0.3 mm.
+    """
+    if orientation != "random":
+        return 0.0
+    return max(m.reach - 0.5 * m.length for m in seeds) + 0.3e-3
 
 
 @dataclass(frozen=True)
@@ -126,11 +144,13 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
     counts = mix.counts(int(v["n_seeds"]))
     seeds = {s: build_seed(s, int(v["seed_spheres"]), int(v["seed_rows"]), dims) for s in counts}
     rho = float(v["seed_density"])
-    vol = {s: metrics(m, rho, samples=200_000).volume for s, m in seeds.items()}
+    measured = {s: metrics(m, rho, samples=200_000) for s, m in seeds.items()}
+    vol = {s: m.volume for s, m in measured.items()}
     mass = {s: vol[s] * rho for s in seeds}
     mean_vol = sum(vol[s] * counts[s] for s in counts) / sum(counts.values())
     box = size_box(int(v["n_seeds"]), mean_vol, dims.length, float(v["box_depth_seeds"]),
-                   float(v["fill_aspect"]), insertion_height=2.0 * dims.length)
+                   float(v["fill_aspect"]), insertion_height=2.0 * dims.length,
+                   insertion_inset=_rotation_inset(measured.values(), v["insertion_orientation"]))
     e_s = youngs_modulus(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
     e_w = youngs_modulus(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
     nu_s, nu_w = float(v["seed_poisson"]), float(v["wall_poisson"])
@@ -298,6 +318,17 @@ def annotate_pile(run_dir: Path, out_png: Path) -> Path:
     return annotate(view.image, measure_image(view.image, source=str(run_dir)), out_png)
 
 
+_INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle templates",
+                       re.MULTILINE)
+
+
+def inserted_seeds(log: Path) -> int | None:
+    """Seeds LIGGGHTS reports inserted in ``log`` (its INFO lines), or None without a log."""
+    if not log.is_file():
+        return None
+    return sum(int(n) for n in _INSERTED.findall(log.read_text(errors="replace")))
+
+
 def stacking_responses(run_dir: Path) -> dict[str, float]:
     """Angle of repose and run checks from ``final.dump`` of a finished run.
 
@@ -305,7 +336,9 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     largest deviation of the inserted state fractions from the requested ones (LIGGGHTS'
     number-based distribution drifts at high insertion rates); a run whose bed
     jammed (no straight slope, under 8 % of the spheres out of the box) reports 90 degrees and
-    ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError.
+    ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
+    does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
+    could not insert, ``spheres_escaped`` the spheres outside the channel's depth.
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
@@ -318,6 +351,18 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     frame = read_last_frame(final)
     pos, rad = body_table(frame.atoms)
     box = info["box"]
+    settled = run_dir / "settled.dump"
+    bed = read_last_frame(settled).atoms if settled.is_file() else frame.atoms
+    n_settled = len(bed)
+    requested = sum(info["counts"].values())
+    missing = requested - (bed["mol"].nunique() if "mol" in bed else 0)
+    if missing > MISSING_SEEDS * requested:
+        inserted = inserted_seeds(run_dir / "log.liggghts")
+        if inserted is not None and inserted >= requested:
+            raise RicecalError(f"{settled}: {missing} of {requested} seeds left the domain "
+                               "before the baffle was lifted (the bed blew up)")
+        raise RicecalError(f"{settled}: {missing} of {requested} seeds were not inserted "
+                           "(insertion face too small: deepen the box or lower insertion_rate)")
     # only the pile between the walls, away from them by one seed thickness
     margin = 2.0e-3
     outflow = float(np.mean(pos[:, 0] > box["length"]))
@@ -331,8 +376,8 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         result = None  # jammed: the face stayed standing when the baffle was lifted
     angle_image = side_view_angle(pos, rad, (margin, box["depth"] - margin)) \
         if result is not None else float("nan")
-    settled = run_dir / "settled.dump"
-    n_settled = len(read_last_frame(settled).atoms) if settled.is_file() else len(rad)
+    tol = 0.02 * box["depth"]
+    escaped = int(((pos[:, 1] - rad < -tol) | (pos[:, 1] + rad > box["depth"] + tol)).sum())
     toe = float((pos[:, 0] + rad).max())
     # state mix actually inserted, told apart by sphere count when the counts are unique
     mix_error = float("nan")
@@ -352,4 +397,6 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         "spheres_lost": float(n_settled - len(rad)),
         "toe_clearance": float(box["length"] + box["run_out"] - toe),
         "mix_error": mix_error,
+        "seeds_missing": float(missing),
+        "spheres_escaped": float(escaped),
     }

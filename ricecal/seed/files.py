@@ -27,13 +27,15 @@ class SeedMetrics:
     bud_length: float
     min_radius: float
     ripple: float
+    reach: float  # farthest sphere surface from the centroid: radius swept when rotated
 
 
 def metrics(seed: SeedModel, density: float = 1060.0, samples: int = 400_000) -> SeedMetrics:
     """Extents (x, y, z), union volume (Monte-Carlo) and mass of ``seed``."""
     lo, hi = bounding_extent(seed.centers, seed.radii)
     mlo, mhi = bounding_extent(seed.centers[~seed.is_bud], seed.radii[~seed.is_bud])
-    volume, _ = union_volume_mc(seed.centers, seed.radii, samples=samples)
+    volume, centroid = union_volume_mc(seed.centers, seed.radii, samples=samples)
+    reach = np.linalg.norm(seed.centers - centroid, axis=1) + seed.radii
     ext = hi - lo
     return SeedMetrics(
         length=float(ext[0]),
@@ -47,6 +49,7 @@ def metrics(seed: SeedModel, density: float = 1060.0, samples: int = 400_000) ->
         bud_length=seed.bud_length,
         min_radius=seed.min_radius,
         ripple=surface_ripple(seed),
+        reach=float(reach.max()),
     )
 
 
