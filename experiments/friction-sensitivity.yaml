@@ -1,12 +1,12 @@
-# Sensitivity of the stacking angle to seed shape and box size at the calibrated friction
+# Sensitivity of the stacking angle to seed shape and box size at the calibrated point
 # (results/friction/calibration.json of `make calibrate-friction`, 12 Dec 2026), one change at
 # a time (seed shape, box depth at a fixed seed count, seed count with the box sized to it)
 # against the chain's own verification runs (11 stations, box 3 seed lengths deep).
 # Run: .venv/bin/ricecal run experiments/friction-sensitivity.yaml --out results/friction-sensitivity
-# (10 runs, about 16 min on 2 cores)
+# (10 runs, about 15 min on 2 cores; round K of docs/stacking.md)
 name: friction_sensitivity
 test: stacking
-fixed: {mu_seed_seed: 0.3955, mu_seed_floor: 0.4814}
+fixed: {rr_seed_seed: 0.0780, cohesion_energy: 36861.0}
 factors:
   seed_spheres: {low: 7, high: 15}
   box_depth_seeds: {low: 2.0, high: 4.5}

@@ -23,12 +23,11 @@ from ricecal.executors import open_executor
 from ricecal.physical.base import PhysicalTest
 from ricecal.plan import run_values
 from ricecal.render import render_deck
-from ricecal.rundir import PreparedRun, read_result, stage_run
+from ricecal.rundir import FAILURE_NAME, PreparedRun, read_failure, read_result, stage_run
 from ricecal.runner import RunOutcome, Status, execute_run, kill_active
 from ricecal.spec import RunSettings
 
 LEDGER_NAME = "ledger.csv"
-FAILURE_NAME = "failure.json"
 
 
 @dataclass
@@ -62,6 +61,15 @@ def _record_outcome(test: PhysicalTest, prepared: PreparedRun, outcome: RunOutco
     else:
         write_json_atomic(prepared.run_dir / FAILURE_NAME, record)
     return record
+
+
+def _finished_outcome(prepared: PreparedRun) -> RunOutcome:
+    """The engine outcome of a run that finished before but whose responses failed."""
+    failed = read_failure(prepared.run_dir) or {}
+    return RunOutcome(Status.OK, "finished", failed.get("returncode", 0),
+                      float(failed.get("engine_wall_s", 0.0)), int(failed.get("attempts", 1)),
+                      list(failed.get("warnings", [])),
+                      failed.get("executed_by", "unknown"))
 
 
 def _apply(ledger: pd.DataFrame, rows: list[int], record: Mapping) -> None:
@@ -109,9 +117,12 @@ def execute_table(
         by_hash.setdefault(prepared.run_hash, (prepared, []))[1].append(index)
         if prepared.cached:
             _apply(ledger, [index], read_result(prepared.run_dir) or {})
+    for prepared, rows in by_hash.values():
+        if prepared.engine_done and not dry_run:  # read again, do not run again
+            _apply(ledger, rows, _record_outcome(test, prepared, _finished_outcome(prepared)))
     ledger_path = out_dir / LEDGER_NAME
     write_csv_atomic(ledger_path, ledger)
-    pending = [(p, rows) for p, rows in by_hash.values() if not p.cached]
+    pending = [(p, rows) for p, rows in by_hash.values() if not (p.cached or p.engine_done)]
     cached = len(by_hash) - len(pending)
     if dry_run:
         return CampaignResult(ledger, out_dir, time.perf_counter() - start, 0.0, 0, cached)

@@ -23,17 +23,23 @@ from ricecal.physical.base import PhysicalTest, Value
 PROTOCOL = "ricecal-run-1"
 DECK_NAME = "in.liggghts"
 RESULT_NAME = "result.json"
+FAILURE_NAME = "failure.json"
 PARAMS_NAME = "params.json"
 HASH_LENGTH = 16
 
 
 @dataclass(frozen=True)
 class PreparedRun:
-    """A run folder ready to execute (or already finished: ``cached``)."""
+    """A run folder ready to execute (or already finished: ``cached``).
+
+    ``engine_done``: the engine finished here before but its responses could not be read;
+    LIGGGHTS is deterministic, so the folder is kept and only its responses are read again.
+    """
 
     run_hash: str
     run_dir: Path
     cached: bool
+    engine_done: bool = False
 
 
 def input_hash(folder: Path, engine: Engine) -> str:
@@ -43,6 +49,14 @@ def input_hash(folder: Path, engine: Engine) -> str:
         digest.update(path.relative_to(folder).as_posix().encode() + b"\0")
         digest.update(hashlib.sha256(path.read_bytes()).digest())
     return digest.hexdigest()[:HASH_LENGTH]
+
+
+def read_failure(run_dir: Path) -> dict | None:
+    """The recorded failure of a run folder, or None."""
+    try:
+        return json.loads((run_dir / FAILURE_NAME).read_text())
+    except (OSError, ValueError):
+        return None
 
 
 def read_result(run_dir: Path) -> dict | None:
@@ -72,6 +86,9 @@ def stage_run(
         if read_result(final) is not None:
             shutil.rmtree(staging)
             return PreparedRun(run_hash, final, cached=True)
+        if (read_failure(final) or {}).get("status") == "parse_error":
+            shutil.rmtree(staging)
+            return PreparedRun(run_hash, final, cached=False, engine_done=True)
         record = {"params": dict(params), "engine": engine.identity}
         write_json_atomic(staging / PARAMS_NAME, record)
         if final.exists():

@@ -78,6 +78,12 @@ def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     assert record["scatter"]["df"] == dof and dof >= 1
     assert record["scatter"]["sd"] == pytest.approx(sd)
     assert isinstance(record["surface_fit"]["lack_of_fit"], dict | None)
+    assert 0.0 <= record["surface_fit"]["model_p"] <= 1.0
+    reach = record["reach"]
+    assert reach["groups"] >= 2 and reach["lowest"]["mean"] <= reach["highest"]["mean"]
+    report = (out / "report.md").read_text()
+    assert "Surface fit (reduced model)" in report
+    assert "Reach:" in report or "out of reach" in report
 
 
 def test_bond_chain_quick_one_state(tmp_path: Path, cli) -> None:

@@ -125,6 +125,28 @@ def test_cache_reuses_finished_runs_and_new_inputs_rerun(tmp_path: Path, cli) ->
     assert len(list(out.glob("runs/*/result.json"))) == 4
 
 
+def test_a_run_whose_responses_failed_is_read_again_not_run_again(tmp_path: Path, cli) -> None:
+    """A finished engine run whose responses could not be read (failure.json, parse_error)
+    is parsed again on the next call; LIGGGHTS is deterministic, so it is not re-run."""
+    spec = _write(tmp_path, FALL)
+    out = tmp_path / "out"
+    assert cli("run", str(spec), "--out", str(out), "--no-progress").returncode == 0
+    run = sorted(out.glob("runs/*/result.json"))[0].parent
+    record = json.loads((run / "result.json").read_text())
+    (run / "result.json").unlink()
+    record.update(status="parse_error", message="responses: a parser bug, since fixed")
+    (run / "failure.json").write_text(json.dumps(record))
+    log = (run / "log.liggghts").stat().st_mtime_ns
+    again = cli("run", str(spec), "--out", str(out), "--no-progress")
+    assert again.returncode == 0, again.stderr
+    assert "0 executed, 2 cached" in again.stdout
+    assert (run / "log.liggghts").stat().st_mtime_ns == log  # the engine did not run
+    assert json.loads((run / "result.json").read_text())["responses"] == record["responses"]
+    assert not (run / "failure.json").exists()
+    ledger = pd.read_csv(out / "ledger.csv")
+    assert (ledger["status"] == "ok").all()
+
+
 def test_killed_campaign_resumes_without_losing_runs(tmp_path: Path) -> None:
     text = FALL.replace("design: {type: full, levels: 2, seed: 1}",
                         "design: {type: full, levels: 4, seed: 1}").replace(

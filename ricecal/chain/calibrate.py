@@ -8,6 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from ricecal.atomic import write_json_atomic
+from ricecal.chain.reach import reach_summary
 from ricecal.chain.report import write_report
 from ricecal.chain.scatter import pooled_sd, verification_scatter
 from ricecal.chain.spec import CaseSpec, ChainSpec
@@ -93,6 +94,11 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
                    getattr(test, "censored_flag", None)),
         verify.responses, target, spec.verify.tolerance)
+    reach = reach_summary(
+        [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target,
+        censored=getattr(test, "censored_flag", None),
+        limits={n: (float(f.low), float(f.high)) for n, f in limits.items()},
+        ascent_path=None if ascent is None else ascent.path)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
         artifacts = [str(p) for p in test.report_artifacts(Path(verify.run_dirs[0]), case_dir,
@@ -111,10 +117,13 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
                          bool(rel_error <= spec.verify.tolerance),
                          "tolerance": spec.verify.tolerance, "run_dirs": verify.run_dirs},
         "scatter": scatter.to_dict(),
+        "reach": reach,
         "solution": surface.solution.to_dict(),
         "surface_ranges": {n: list(r) for n, r in ranges.items()},
         "surface_model": surface.model_note,
-        "surface_fit": {"r2": surface.reduced.r2, "r2_adj": surface.reduced.r2_adj,
+        "surface_fit": {"model_p": float(surface.reduced.anova.loc["Model", "p"]),
+                        "alpha": spec.surface.alpha,
+                        "r2": surface.reduced.r2, "r2_adj": surface.reduced.r2_adj,
                         "r2_pred": surface.reduced.r2_pred,
                         "lack_of_fit": surface.reduced.lack_of_fit()},
         "screen": None if screen is None else {

@@ -7,6 +7,7 @@ from pathlib import Path
 import pandas as pd
 
 from ricecal.atomic import write_text_atomic
+from ricecal.chain.reach import reach_lines
 from ricecal.chain.spec import ChainSpec
 
 
@@ -75,6 +76,16 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
         f"Solve: {record['solution']['message']}",
         "",
     ]
+    fit = record.get("surface_fit") or {}
+    if "model_p" in fit:
+        verdict = ("significant" if fit["model_p"] <= fit["alpha"] else
+                   "NOT significant: the surface does not explain the response beyond the "
+                   "run-to-run noise, so its solution is not a calibration")
+        lines += [f"Surface fit (reduced model): p = {fit['model_p']:.3g}, R² {fit['r2']:.3g}, "
+                  f"adjusted {fit['r2_adj']:.3g}, predicted {fit['r2_pred']:.3g} — {verdict}.",
+                  ""]
+    if record.get("reach"):
+        lines += reach_lines(record["reach"], response, record[spec.target_key])
     lines += _scatter_lines(record, response)
     if record.get("dropped_runs"):
         lines += ["Runs that finished but gave no measurable response (left out of the fits):",

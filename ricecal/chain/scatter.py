@@ -33,26 +33,39 @@ class Scatter:
         return asdict(self)
 
 
-def pooled_sd(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str],
-              response: str, censored: str | None = None) -> tuple[float, int, int]:
-    """Pooled within-group SD of ``response`` over runs with equal ``parameters``.
+def replicate_groups(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
+                     censored: str | None = None) -> list[tuple[dict, pd.Series]]:
+    """Runs grouped by equal ``parameters``: (parameter values, responses) per group.
 
     Random-seed columns are ignored when grouping; runs whose ``censored`` column is 1 (their
-    response is a convention, e.g. a jammed bed's 90 degrees) are left out. Returns (sd,
-    degrees of freedom, groups), with sd nan when no parameter set was run twice.
+    response is a convention, e.g. a jammed bed's 90 degrees) and runs without a response are
+    left out.
     """
     frames = [f for f in ledgers if response in f and len(f)]
     if not frames:
-        return float("nan"), 0, 0
+        return []
     data = pd.concat(frames, ignore_index=True)
     data = data.drop_duplicates("run_dir") if "run_dir" in data else data
     data = data[pd.to_numeric(data[response], errors="coerce").notna()]
     if censored and censored in data:
         data = data[pd.to_numeric(data[censored], errors="coerce") != 1]
     keys = [p for p in parameters if p in data and p not in SEED_PARAMETERS]
+    if not keys or data.empty:
+        return []
+    return [(dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True)),
+             group[response].astype(float))
+            for key, group in data.groupby(keys, dropna=False)]
+
+
+def pooled_sd(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str],
+              response: str, censored: str | None = None) -> tuple[float, int, int]:
+    """Pooled within-group SD of ``response`` over runs with equal ``parameters``.
+
+    Groups as :func:`replicate_groups`. Returns (sd, degrees of freedom, groups), with sd
+    nan when no parameter set was run twice.
+    """
     sum_sq, dof, groups = 0.0, 0, 0
-    for _, group in data.groupby(keys, dropna=False) if keys else []:
-        values = group[response].astype(float)
+    for _, values in replicate_groups(ledgers, parameters, response, censored):
         if len(values) >= 2:
             sum_sq += float(((values - values.mean()) ** 2).sum())
             dof += len(values) - 1

@@ -1,0 +1,71 @@
+"""Whether a chain's runs reach its target, and if not, how close they came and what stopped them.
+
+A response surface is solved only inside its own region; a target outside everything the
+simulator produced over the plausible ranges must be said plainly. Every group of runs at
+equal parameters (any stage) gives one mean; the target is *bracketed* when some group means
+lie on either side of it. Otherwise the closest group mean is the closest reachable value,
+and the ascent factors that ended at their plausible limits name what limits it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+
+import pandas as pd
+
+from ricecal.chain.scatter import replicate_groups
+
+
+def _describe(params: dict, values: pd.Series, varying: Sequence[str]) -> dict:
+    return {"mean": float(values.mean()), "runs": int(len(values)),
+            "at": {k: float(params[k]) for k in varying}}
+
+
+def reach_summary(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
+                  target: float, *, censored: str | None = None,
+                  limits: Mapping[str, tuple[float, float]] | None = None,
+                  ascent_path: pd.DataFrame | None = None) -> dict:
+    """Lowest, highest and closest group means, whether they bracket ``target``, and the
+    ascent factors whose path ended at a limit (``limits``: name -> (low, high))."""
+    groups = replicate_groups(ledgers, parameters, response, censored)
+    if not groups:
+        return {"bracketed": False, "groups": 0}
+    table = pd.DataFrame([p for p, _ in groups])
+    varying = [c for c in table.columns if table[c].nunique(dropna=False) > 1]
+    means = [float(v.mean()) for _, v in groups]
+    low = min(range(len(groups)), key=means.__getitem__)
+    high = max(range(len(groups)), key=means.__getitem__)
+    close = min(range(len(groups)), key=lambda i: abs(means[i] - target))
+    at_limit = []
+    if ascent_path is not None and limits:
+        for name, (lo, hi) in limits.items():
+            column = f"{name}_nat"
+            if column in ascent_path and len(ascent_path):
+                last = float(ascent_path[column].iloc[-1])
+                if min(abs(last - lo), abs(last - hi)) <= 1e-9 * max(1.0, abs(hi - lo)):
+                    at_limit.append(name)
+    return {
+        "bracketed": bool(means[low] <= target <= means[high]),
+        "groups": len(groups),
+        "lowest": _describe(*groups[low], varying),
+        "highest": _describe(*groups[high], varying),
+        "closest": _describe(*groups[close], varying),
+        "ascent_at_limits": at_limit,
+    }
+
+
+def reach_lines(reach: dict, response: str, target: float) -> list[str]:
+    """The report's plain statement of whether the target was reached."""
+    if not reach.get("groups"):
+        return ["Reach: no run gave a response.", ""]
+    if reach["bracketed"]:
+        return [f"Reach: the runs bracket the target {target:.4g}: parameter-set means of "
+                f"{response} range from {reach['lowest']['mean']:.4g} to "
+                f"{reach['highest']['mean']:.4g} over {reach['groups']} sets.", ""]
+    closest = reach["closest"]
+    limited = (f"the ascent ended at the plausible limit of {', '.join(reach['ascent_at_limits'])}"
+               if reach["ascent_at_limits"] else
+               "no ascent factor reached its limit: the response stopped responding first")
+    return [f"**The target {target:.4g} is out of reach** of the runs: the closest mean "
+            f"{response} of {reach['groups']} parameter sets is {closest['mean']:.4g} "
+            f"({closest['runs']} run(s) at {closest['at']}); {limited}.", ""]

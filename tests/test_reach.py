@@ -1,0 +1,46 @@
+"""The chain's plain statement of whether the runs reach the target."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from ricecal.chain.reach import reach_lines, reach_summary
+
+
+def _ledger(rows: list[tuple[float, float, int]]) -> pd.DataFrame:
+    """Runs (rr, angle, random seed); mu is the same in all of them."""
+    return pd.DataFrame([{"rr": rr, "mu": 0.5, "random_seed": seed, "angle": angle,
+                          "run_dir": f"run{i}"} for i, (rr, angle, seed) in enumerate(rows)])
+
+
+RUNS = _ledger([(0.04, 20.0, 1), (0.04, 22.0, 2), (0.07, 25.0, 3), (0.10, 27.0, 4),
+                (0.10, 29.0, 5), (0.10, 31.0, 6)])
+
+
+def test_a_target_above_every_run_is_out_of_reach_and_names_the_closest_set() -> None:
+    path = pd.DataFrame({"rr_nat": [0.07, 0.135, 0.20], "mu_nat": [0.5, 0.5, 0.5]})
+    reach = reach_summary([RUNS], ["rr", "mu", "random_seed"], "angle", 41.41,
+                          limits={"rr": (0.0, 0.20), "mu": (0.1, 0.8)}, ascent_path=path)
+    assert not reach["bracketed"] and reach["groups"] == 3
+    assert reach["closest"] == {"mean": 29.0, "runs": 3, "at": {"rr": 0.10}}
+    assert reach["lowest"]["mean"] == 21.0 and reach["highest"]["mean"] == 29.0
+    assert reach["ascent_at_limits"] == ["rr"]
+    text = reach_lines(reach, "angle", 41.41)[0]
+    assert "out of reach" in text and "29" in text and "limit of rr" in text
+
+
+def test_a_target_between_run_means_is_bracketed() -> None:
+    reach = reach_summary([RUNS], ["rr", "mu", "random_seed"], "angle", 26.0)
+    assert reach["bracketed"]
+    assert reach["closest"]["at"] == {"rr": 0.07}
+    assert "bracket" in reach_lines(reach, "angle", 26.0)[0]
+
+
+def test_censored_runs_do_not_count_as_reached() -> None:
+    jammed = pd.concat([RUNS, pd.DataFrame([{"rr": 0.2, "mu": 0.5, "random_seed": 9,
+                                             "angle": 90.0, "run_dir": "j", "jammed": 1}])])
+    reach = reach_summary([jammed], ["rr", "mu", "random_seed"], "angle", 41.41,
+                          censored="jammed")
+    assert not reach["bracketed"]
+    assert reach["highest"]["mean"] == pytest.approx(29.0)
