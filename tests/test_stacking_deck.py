@@ -192,7 +192,7 @@ def test_responses_measure_a_known_wedge(tmp_path) -> None:
     (tmp_path / "stacking_plan.json").write_text(json.dumps(plan_info))
     out = StackingTest().responses(tmp_path)
     assert out["angle_deg"] == pytest.approx(35.0, abs=1.5)
-    assert out["spheres_lost"] == 0
+    assert out["spheres_lost"] == 0 and out["spheres_escaped"] == 0 and out["seeds_missing"] <= 0
     assert out["outflow"] == pytest.approx(float(np.mean(pts[:, 0] > lx)))
     assert out["toe_clearance"] == pytest.approx(lx + 0.1 - (pts[:, 0].max() + r))
 

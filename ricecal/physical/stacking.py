@@ -338,7 +338,8 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     jammed (no straight slope, under 8 % of the spheres out of the box) reports 90 degrees and
     ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
     does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
-    could not insert, ``spheres_escaped`` the spheres outside the channel's depth.
+    could not insert, ``spheres_escaped`` the spheres outside the channel (through a side wall
+    or behind the left wall: a seed that straddles a wall).
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
@@ -377,7 +378,8 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     angle_image = side_view_angle(pos, rad, (margin, box["depth"] - margin)) \
         if result is not None else float("nan")
     tol = 0.02 * box["depth"]
-    escaped = int(((pos[:, 1] - rad < -tol) | (pos[:, 1] + rad > box["depth"] + tol)).sum())
+    escaped = int(((pos[:, 0] < 0) | (pos[:, 1] < 0) | (pos[:, 1] > box["depth"])
+                   | (pos[:, 1] - rad < -tol) | (pos[:, 1] + rad > box["depth"] + tol)).sum())
     toe = float((pos[:, 0] + rad).max())
     # state mix actually inserted, told apart by sphere count when the counts are unique
     mix_error = float("nan")
