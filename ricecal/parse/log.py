@@ -1,7 +1,8 @@
-"""Thermo output of a LIGGGHTS log: one table per ``run`` command."""
+"""A LIGGGHTS log: its thermo output (one table per ``run`` command) and insertion counts."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -53,3 +54,16 @@ def read_thermo(path: str | Path) -> list[ThermoRun]:
         if "Step" in run.table:
             run.table["Step"] = run.table["Step"].astype("int64")
     return runs
+
+
+_INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle templates",
+                       re.MULTILINE)
+
+
+def read_inserted(path: str | Path) -> int | None:
+    """Particles (templates) LIGGGHTS reports inserted in the log at ``path``, or None
+    without a log."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    return sum(int(n) for n in _INSERTED.findall(path.read_text(errors="replace")))

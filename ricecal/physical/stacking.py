@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -99,9 +98,11 @@ MISSING_SEEDS = 0.02
 def _rotation_inset(seeds: Iterable[SeedMetrics], orientation: str) -> float:
     """Extra inset of the insertion face so a randomly rotated seed clears the walls.
 
-    LIGGGHTS keeps each body's bounding sphere (radius at least half the seed length) inside
-    the insertion volume, but around the body's centroid, and a seed reaches further from
-    its centroid at the bud end: the face moves in by that excess plus 0.3 mm.
+    Assumes LIGGGHTS keeps each body's bounding sphere (radius at least half the seed
+    length) inside the insertion volume, around the body's centroid; a seed reaches further
+    from its centroid at the bud end, so the face moves in by that excess plus 0.3 mm. The
+    assumption does not always hold (one seed in ~30 runs still straddles a wall,
+    ``spheres_escaped``; docs/stacking.md round J).
     """
     if orientation != "random":
         return 0.0
@@ -318,17 +319,6 @@ def annotate_pile(run_dir: Path, out_png: Path) -> Path:
     return annotate(view.image, measure_image(view.image, source=str(run_dir)), out_png)
 
 
-_INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle templates",
-                       re.MULTILINE)
-
-
-def inserted_seeds(log: Path) -> int | None:
-    """Seeds LIGGGHTS reports inserted in ``log`` (its INFO lines), or None without a log."""
-    if not log.is_file():
-        return None
-    return sum(int(n) for n in _INSERTED.findall(log.read_text(errors="replace")))
-
-
 def stacking_responses(run_dir: Path) -> dict[str, float]:
     """Angle of repose and run checks from ``final.dump`` of a finished run.
 
@@ -343,6 +333,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
+    from ricecal.parse.log import read_inserted
 
     final = run_dir / "final.dump"
     if not final.is_file():
@@ -358,7 +349,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     requested = sum(info["counts"].values())
     missing = requested - (bed["mol"].nunique() if "mol" in bed else 0)
     if missing > MISSING_SEEDS * requested:
-        inserted = inserted_seeds(run_dir / "log.liggghts")
+        inserted = read_inserted(run_dir / "log.liggghts")
         if inserted is not None and inserted >= requested:
             raise RicecalError(f"{settled}: {missing} of {requested} seeds left the domain "
                                "before the baffle was lifted (the bed blew up)")
@@ -377,9 +368,12 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         result = None  # jammed: the face stayed standing when the baffle was lifted
     angle_image = side_view_angle(pos, rad, (margin, box["depth"] - margin)) \
         if result is not None else float("nan")
+    # outside the channel: centre behind a wall plane, or surface 2 % of the depth past a
+    # side wall
     tol = 0.02 * box["depth"]
-    escaped = int(((pos[:, 0] < 0) | (pos[:, 1] < 0) | (pos[:, 1] > box["depth"])
-                   | (pos[:, 1] - rad < -tol) | (pos[:, 1] + rad > box["depth"] + tol)).sum())
+    beyond_side = np.maximum(-(pos[:, 1] - rad), pos[:, 1] + rad - box["depth"])
+    centre_out = (pos[:, 0] < 0) | (pos[:, 1] < 0) | (pos[:, 1] > box["depth"])
+    escaped = int((centre_out | (beyond_side > tol)).sum())
     toe = float((pos[:, 0] + rad).max())
     # state mix actually inserted, told apart by sphere count when the counts are unique
     mix_error = float("nan")
