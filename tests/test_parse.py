@@ -7,7 +7,15 @@ from pathlib import Path
 import pytest
 
 from ricecal.errors import RicecalError
-from ricecal.parse import iter_frames, read_last_frame, read_mesh_force, read_table, read_thermo
+from ricecal.parse import (
+    iter_frames,
+    read_attempts,
+    read_inserted,
+    read_last_frame,
+    read_mesh_force,
+    read_table,
+    read_thermo,
+)
 
 DUMP = """ITEM: TIMESTEP
 0
@@ -103,3 +111,19 @@ def test_ave_time_and_fix_print_tables(tmp_path: Path) -> None:
     bad.write_text("# a b\n1 2\n3\n")
     with pytest.raises(RicecalError, match="bad.txt: ragged or malformed table"):
         read_table(bad)
+
+
+def test_a_retried_deck_counts_insertions_of_its_last_attempt_only(tmp_path: Path) -> None:
+    """A deck that re-runs a blown-up bed logs one ``RICECAL attempt`` line per attempt; the
+    seeds inserted are those of the last attempt, the steps those of every attempt in order."""
+    log = tmp_path / "log.liggghts"
+    insert = "INFO: Particle insertion ins: inserted {} particle templates (mass 1e-4) at step 9\n"
+    log.write_text("RICECAL attempt 1 dt 2.4e-05\n" + insert.format(300) + insert.format(200)
+                   + "RICECAL unstable attempt 1 time 0.14 atoms 26\n"
+                   + "RICECAL attempt 2 dt 1.2e-05\n" + insert.format(250) + insert.format(250))
+    assert read_inserted(log) == 500
+    assert read_attempts(log) == [2.4e-05, 1.2e-05]
+    old = tmp_path / "old.log"  # a log of a deck that does not retry
+    old.write_text(insert.format(300) + insert.format(300))
+    assert read_inserted(old) == 600 and read_attempts(old) == []
+    assert read_attempts(tmp_path / "none.log") == [] and read_inserted(tmp_path / "x") is None

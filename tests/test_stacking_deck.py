@@ -88,15 +88,80 @@ def test_prepare_writes_only_files_the_deck_names(tmp_path) -> None:
     test.prepare(SMALL, tmp_path)
     deck = render_deck(test.template, {k: p.default for k, p in PARAMETERS.items()} | SMALL,
                        PARAMETERS)
-    for name in ("floor.stl", "walls.stl", "baffle.stl", "insertion.stl", "setup.in",
-                 "seeds.in"):
+    for name in ("floor.stl", "walls.stl", "baffle.stl", "insertion.stl", "seeds.in"):
         assert (tmp_path / name).is_file()
         assert name in deck
+    # attempt N reads setup_N.in (one per retry after a blow-up); attempt 1's is setup.in
+    assert "include         setup_${attempt}.in" in deck
+    assert (tmp_path / "setup_1.in").read_text().split() == ["include", "setup.in"]
+    retries = PARAMETERS["unstable_retries"].default
+    assert [(tmp_path / f"setup_{n}.in").is_file() for n in range(2, retries + 3)] == \
+        [True] * retries + [False]
     for state in ("broken_breast", "bud1", "bud2", "bud3"):
         assert f"seed_{state}.txt" in (tmp_path / "seeds.in").read_text()
         assert (tmp_path / f"seed_{state}.txt").is_file()
     assert "/" not in "".join(line.split("file ")[1].split()[0]
                               for line in deck.splitlines() if " file " in line)
+
+
+def _setup_values(path) -> dict[str, float]:
+    return {w[1]: float(w[3]) for w in (line.split() for line in path.read_text().splitlines())
+            if w[:1] == ["variable"]}
+
+
+def test_a_retry_halves_the_time_step_and_keeps_every_simulated_time(tmp_path) -> None:
+    StackingTest().prepare(SMALL | {"unstable_retries": 2}, tmp_path)
+    first = _setup_values(tmp_path / "setup.in")
+    assert first["dt"] == pytest.approx(plan(SMALL).dt, rel=1e-8)
+    for attempt in (2, 3):
+        retry = _setup_values(tmp_path / f"setup_{attempt}.in")
+        scale = 2 ** (attempt - 1)
+        assert retry["dt"] == pytest.approx(first["dt"] / scale, rel=1e-8)
+        # step counts double per halving (the same times, to one first step of rounding) ...
+        for name in ("check_steps", "ins_every", "lift_steps", "min_collapse_steps",
+                     "dump_every", "thermo_every"):
+            assert abs(retry[name] * retry["dt"] - first[name] * first["dt"]) <= first["dt"], name
+        # ... so the checks that cap each stage and the insertion chunks stay as many
+        for name in ("settle_checks", "collapse_checks", "ins_chunks"):
+            assert abs(retry[name] - first[name]) <= 1, name
+        # geometry, thresholds and the random seed are those of the first attempt
+        for name in ("xhi", "zhi", "ke_threshold", "stop_vmax", "ins_seed", "pile_xmax",
+                     "nsph_min"):
+            assert retry[name] == first[name], name
+
+
+@pytest.mark.liggghts
+@pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
+def test_a_bed_that_blows_up_is_run_again_at_half_the_time_step(tmp_path) -> None:
+    """At 0.3 contact times per step (3x the default) the explicit integration is unstable:
+    the first attempt throws seeds out of the closed box before the lift. The deck notices
+    the missing spheres and runs the bed again from the start at 0.15; without retries the
+    run ends short of seeds and the responses say so."""
+    test = StackingTest()
+    params = {k: p.default for k, p in PARAMETERS.items()} | SMALL | {"dt_fraction": 0.3}
+    runs = {}
+    for retries in (0, 1):
+        run = tmp_path / f"retries{retries}"
+        run.mkdir()
+        values = params | {"unstable_retries": retries}
+        test.prepare(values, run)
+        (run / "in.stacking").write_text(render_deck(test.template, values, PARAMETERS))
+        proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
+                              cwd=run, capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stdout[-2000:]
+        runs[retries] = run
+    dt = 0.3 * plan(params).contact_time
+    log = (runs[1] / "log.liggghts").read_text()
+    assert "RICECAL unstable attempt 1" in log and "RICECAL unstable attempt 2" not in log
+    out = test.responses(runs[1])
+    assert out["attempts"] == 2 and out["dt_used"] == pytest.approx(dt / 2, rel=1e-6)
+    settled = read_last_frame(runs[1] / "settled.dump").atoms
+    final = read_last_frame(runs[1] / "final.dump").atoms
+    assert settled["mol"].nunique() == 60 and final["mol"].nunique() == 60
+    assert out["seeds_missing"] == 0 and np.isfinite(out["angle_deg"])
+    with pytest.raises(RicecalError, match=r"seeds left the domain .* blew up at every time "
+                                           r"step tried \(1, down to"):
+        test.responses(runs[0])
 
 
 @pytest.mark.liggghts

@@ -1,7 +1,7 @@
 """Readers for what LIGGGHTS writes: custom dumps, thermo logs, fix print / ave/time tables."""
 
 from ricecal.parse.dump import DumpFrame, iter_frames, read_frames, read_last_frame
-from ricecal.parse.log import ThermoRun, read_inserted, read_thermo
+from ricecal.parse.log import ThermoRun, read_attempts, read_inserted, read_thermo
 from ricecal.parse.table import read_mesh_force, read_table
 
 __all__ = [
@@ -9,6 +9,7 @@ __all__ = [
     "ThermoRun",
     "iter_frames",
     "read_frames",
+    "read_attempts",
     "read_inserted",
     "read_last_frame",
     "read_mesh_force",

@@ -60,10 +60,30 @@ _INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle 
                        re.MULTILINE)
 
 
+_ATTEMPT = re.compile(r"^RICECAL attempt (\d+) dt (\S+)", re.MULTILINE)
+
+
+def _last_attempt(text: str) -> str:
+    """The part of a log after its last ``RICECAL attempt`` line (a deck that re-runs a bed
+    which blew up starts each attempt with one); the whole log if it has none."""
+    starts = [m.start() for m in _ATTEMPT.finditer(text)]
+    return text[starts[-1]:] if starts else text
+
+
 def read_inserted(path: str | Path) -> int | None:
-    """Particles (templates) LIGGGHTS reports inserted in the log at ``path``, or None
-    without a log."""
+    """Particles (templates) LIGGGHTS reports inserted in the log at ``path`` (in the last
+    attempt of a deck that retries), or None without a log."""
     path = Path(path)
     if not path.is_file():
         return None
-    return sum(int(n) for n in _INSERTED.findall(path.read_text(errors="replace")))
+    text = _last_attempt(path.read_text(errors="replace"))
+    return sum(int(n) for n in _INSERTED.findall(text))
+
+
+def read_attempts(path: str | Path) -> list[float]:
+    """Time step of each attempt a retrying deck logged (``RICECAL attempt N dt X``), in order;
+    empty without a log or such lines."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    return [float(dt) for _, dt in _ATTEMPT.findall(path.read_text(errors="replace"))]

@@ -3,7 +3,8 @@
 ``prepare`` writes everything the deck ``templates/stacking.in.j2`` reads: the box meshes
 (sized from the seed count, see :func:`ricecal.geometry.size_box`), one sphere table per
 germination state, ``seeds.in`` (multisphere templates + number-based state mix) and
-``setup.in`` (derived numbers: domain, time step, step counts, KE threshold).
+``setup.in`` (derived numbers: domain, time step, step counts, KE thresholds), and for each
+retry of a bed that blew up ``setup_N.in`` (attempt N: the time step halved N - 1 times).
 """
 
 from __future__ import annotations
@@ -68,8 +69,10 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("baffle_speed", 1.0, 0.01, 2.0, doc="baffle lifting speed m/s"),
     _P("box_depth_seeds", 3.0, 1.5, 8.0, doc="box depth in matrix lengths"),
     _P("fill_aspect", 1.0, 0.4, 2.5, doc="bed height / box length"),
-    _P("dt_fraction", 0.1, 0.02, 0.1,
-       doc="time step / Hertz contact time (0.15 blew up 11-station beds, docs/stacking.md)"),
+    _P("dt_fraction", 0.1, 0.02, 0.3,
+       doc="time step / Hertz contact time (above 0.1 beds blow up, docs/stacking.md)"),
+    _P("unstable_retries", 2, 0, 3, integer=True,
+       doc="re-runs at half the time step of a bed that blew up (docs/stacking.md round L)"),
     _P("ke_vrms", 0.01, 0.001, 0.1, doc="stop when sqrt(2 KE / M) < this (m/s)"),
     _P("stop_vmax", 0.01, 0.001, 1.0,
        doc="and when no sphere is faster than this (m/s): a slow avalanche still counts"),
@@ -174,10 +177,12 @@ def _steps(seconds: float, dt: float) -> int:
     return max(1, math.ceil(seconds / dt))
 
 
-def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
-    """``setup.in``: LIGGGHTS variables the deck uses (derived, not user text)."""
+def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -> str:
+    """``setup.in``: LIGGGHTS variables the deck uses (derived, not user text). ``attempt``
+    N > 1 (a retry after a blow-up) halves the time step N - 1 times; the simulated times stay.
+    """
     v = _values(params)
-    b, dt = p.box, p.dt
+    b, dt = p.box, p.dt / 2 ** (attempt - 1)
     margin = 0.01
     check = _steps(float(v["check_interval"]), dt)
     n = int(v["n_seeds"])
@@ -197,13 +202,14 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan) -> str:
         "dt": dt,
         "ins_every": ins_every, "ins_extrude": extrude,
         "ins_seed": prime_seed("stacking", "insert", int(v["random_seed"])),
-        "ins_steps": _steps(ins_time, dt),
+        "ins_chunks": math.ceil(_steps(ins_time, dt) / check),
         "check_steps": check,
         "settle_checks": max(1, math.ceil(float(v["settle_max_time"]) / (check * dt))),
         "lift_steps": _steps(lift_time, dt),
         "min_collapse_steps": _steps(float(v["min_collapse_time"]), dt),
         "collapse_checks": max(1, math.ceil(float(v["collapse_max_time"]) / (check * dt))),
         "ke_threshold": p.ke_threshold,
+        "nsph_min": min(p.nspheres.values()),
         "stop_vmax": float(v["stop_vmax"]),
         # the stop watches the pile: the box and one seed length of run-out beyond the baffle
         # (a seed rolling away on the run-out floor does not change the pile)
@@ -258,6 +264,9 @@ class StackingTest:
             write_sphere_table(seed, run_dir / f"seed_{state}.txt")
             write_parts(seed, run_dir / f"seed_{state}.json")
         (run_dir / "setup.in").write_text(setup_text(v, p))
+        (run_dir / "setup_1.in").write_text("include setup.in\n")
+        for attempt in range(2, int(v["unstable_retries"]) + 2):
+            (run_dir / f"setup_{attempt}.in").write_text(setup_text(v, p, attempt))
         (run_dir / "seeds.in").write_text(seeds_text(v, p))
         if v["vtk_output"] == "yes":
             (run_dir / "post").mkdir(exist_ok=True)
@@ -329,11 +338,13 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
     does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
     could not insert, ``spheres_escaped`` the spheres outside the channel (through a side wall
-    or behind the left wall: a seed that straddles a wall).
+    or behind the left wall: a seed that straddles a wall); ``attempts`` how often the deck ran
+    the bed (more than 1 after a blow-up, each at half the time step) and ``dt_used`` the
+    time step of the attempt that counted.
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
-    from ricecal.parse.log import read_inserted
+    from ricecal.parse.log import read_attempts, read_inserted
 
     final = run_dir / "final.dump"
     if not final.is_file():
@@ -348,11 +359,15 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     n_settled = len(bed)
     requested = sum(info["counts"].values())
     missing = requested - (bed["mol"].nunique() if "mol" in bed else 0)
+    log = run_dir / "log.liggghts"
+    steps = read_attempts(log) or [float(info.get("dt", "nan"))]
     if missing > MISSING_SEEDS * requested:
-        inserted = read_inserted(run_dir / "log.liggghts")
+        inserted = read_inserted(log)
         if inserted is not None and inserted >= requested:
-            raise RicecalError(f"{settled}: {missing} of {requested} seeds left the domain "
-                               "before the baffle was lifted (the bed blew up)")
+            raise RicecalError(
+                f"{settled}: {missing} of {requested} seeds left the domain before the baffle "
+                f"was lifted: the bed blew up at every time step tried ({len(steps)}, down to "
+                f"{min(steps):.3g} s; lower dt_fraction or raise unstable_retries)")
         raise RicecalError(f"{settled}: {missing} of {requested} seeds were not inserted "
                            "(insertion face too small: deepen the box or lower insertion_rate)")
     # only the pile between the walls, away from them by one seed thickness
@@ -395,4 +410,6 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         "mix_error": mix_error,
         "seeds_missing": float(missing),
         "spheres_escaped": float(escaped),
+        "attempts": float(len(steps)),
+        "dt_used": float(steps[-1]),
     }
