@@ -3,7 +3,7 @@
 ``prepare`` writes everything the deck ``templates/stacking.in.j2`` reads: the box meshes
 (sized from the seed count, see :func:`ricecal.geometry.size_box`), one sphere table per
 germination state, ``seeds.in`` (multisphere templates + number-based state mix) and
-``setup.in`` (derived numbers: domain, time step, step counts, KE thresholds), and for each
+``setup.in`` (derived numbers: domain, time step, step counts, KE threshold), and for each
 retry of a bed that blew up ``setup_N.in`` (attempt N: the time step halved N - 1 times).
 """
 
@@ -70,7 +70,7 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("box_depth_seeds", 3.0, 1.5, 8.0, doc="box depth in matrix lengths"),
     _P("fill_aspect", 1.0, 0.4, 2.5, doc="bed height / box length"),
     _P("dt_fraction", 0.1, 0.02, 0.3,
-       doc="time step / Hertz contact time (above 0.1 beds blow up, docs/stacking.md)"),
+       doc="time step / Hertz contact time (0.15+ blew up beds; see unstable_retries)"),
     _P("unstable_retries", 2, 0, 3, integer=True,
        doc="re-runs at half the time step of a bed that blew up (docs/stacking.md round L)"),
     _P("ke_vrms", 0.01, 0.001, 0.1, doc="stop when sqrt(2 KE / M) < this (m/s)"),
