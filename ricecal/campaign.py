@@ -23,7 +23,7 @@ from ricecal.executors import open_executor
 from ricecal.physical.base import PhysicalTest
 from ricecal.plan import run_values
 from ricecal.render import render_deck
-from ricecal.rundir import FAILURE_NAME, PreparedRun, read_failure, read_result, stage_run
+from ricecal.rundir import FAILURE_NAME, PreparedRun, read_result, stage_run
 from ricecal.runner import RunOutcome, Status, execute_run, kill_active
 from ricecal.spec import RunSettings
 
@@ -65,7 +65,7 @@ def _record_outcome(test: PhysicalTest, prepared: PreparedRun, outcome: RunOutco
 
 def _finished_outcome(prepared: PreparedRun) -> RunOutcome:
     """The engine outcome of a run that finished before but whose responses failed."""
-    failed = read_failure(prepared.run_dir) or {}
+    failed = prepared.failure or {}
     return RunOutcome(Status.OK, "finished", failed.get("returncode", 0),
                       float(failed.get("engine_wall_s", 0.0)), int(failed.get("attempts", 1)),
                       list(failed.get("warnings", [])),

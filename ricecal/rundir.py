@@ -32,14 +32,19 @@ HASH_LENGTH = 16
 class PreparedRun:
     """A run folder ready to execute (or already finished: ``cached``).
 
-    ``engine_done``: the engine finished here before but its responses could not be read;
-    LIGGGHTS is deterministic, so the folder is kept and only its responses are read again.
+    ``failure``: the recorded outcome of an earlier run here whose engine finished but whose
+    responses could not be read; LIGGGHTS is deterministic, so the folder is kept and only its
+    responses are read again (``engine_done``).
     """
 
     run_hash: str
     run_dir: Path
     cached: bool
-    engine_done: bool = False
+    failure: dict | None = None
+
+    @property
+    def engine_done(self) -> bool:
+        return self.failure is not None
 
 
 def input_hash(folder: Path, engine: Engine) -> str:
@@ -86,9 +91,10 @@ def stage_run(
         if read_result(final) is not None:
             shutil.rmtree(staging)
             return PreparedRun(run_hash, final, cached=True)
-        if (read_failure(final) or {}).get("status") == "parse_error":
+        failure = read_failure(final)
+        if failure is not None and failure.get("status") == "parse_error":
             shutil.rmtree(staging)
-            return PreparedRun(run_hash, final, cached=False, engine_done=True)
+            return PreparedRun(run_hash, final, cached=False, failure=failure)
         record = {"params": dict(params), "engine": engine.identity}
         write_json_atomic(staging / PARAMS_NAME, record)
         if final.exists():

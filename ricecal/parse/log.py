@@ -58,8 +58,6 @@ def read_thermo(path: str | Path) -> list[ThermoRun]:
 
 _INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle templates",
                        re.MULTILINE)
-
-
 _ATTEMPT = re.compile(r"^RICECAL attempt (\d+) dt (\S+)", re.MULTILINE)
 
 
@@ -70,20 +68,21 @@ def _last_attempt(text: str) -> str:
     return text[starts[-1]:] if starts else text
 
 
+def _log_text(path: str | Path) -> str | None:
+    path = Path(path)
+    return path.read_text(errors="replace") if path.is_file() else None
+
+
 def read_inserted(path: str | Path) -> int | None:
     """Particles (templates) LIGGGHTS reports inserted in the log at ``path`` (in the last
     attempt of a deck that retries), or None without a log."""
-    path = Path(path)
-    if not path.is_file():
+    text = _log_text(path)
+    if text is None:
         return None
-    text = _last_attempt(path.read_text(errors="replace"))
-    return sum(int(n) for n in _INSERTED.findall(text))
+    return sum(int(n) for n in _INSERTED.findall(_last_attempt(text)))
 
 
 def read_attempts(path: str | Path) -> list[float]:
     """Time step of each attempt a retrying deck logged (``RICECAL attempt N dt X``), in order;
     empty without a log or such lines."""
-    path = Path(path)
-    if not path.is_file():
-        return []
-    return [float(dt) for _, dt in _ATTEMPT.findall(path.read_text(errors="replace"))]
+    return [float(dt) for _, dt in _ATTEMPT.findall(_log_text(path) or "")]

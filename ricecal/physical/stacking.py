@@ -103,9 +103,9 @@ def _rotation_inset(seeds: Iterable[SeedMetrics], orientation: str) -> float:
 
     Assumes LIGGGHTS keeps each body's bounding sphere (radius at least half the seed
     length) inside the insertion volume, around the body's centroid; a seed reaches further
-    from its centroid at the bud end, so the face moves in by that excess plus 0.3 mm. The
-    assumption does not always hold (one seed in ~30 runs still straddles a wall,
-    ``spheres_escaped``; docs/stacking.md round J).
+    from its centroid at the bud end, so the face moves in by that excess plus 0.3 mm. (The
+    seeds once found straddling a wall were thrown there by a blow-up, not inserted there:
+    docs/stacking.md round L.)
     """
     if orientation != "random":
         return 0.0
@@ -338,7 +338,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
     does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
     could not insert, ``spheres_escaped`` the spheres outside the channel (through a side wall
-    or behind the left wall: a seed that straddles a wall); ``attempts`` how often the deck ran
+    or behind the left wall: a seed thrown through a wall); ``attempts`` how often the deck ran
     the bed (more than 1 after a blow-up, each at half the time step) and ``dt_used`` the
     time step of the attempt that counted.
     """
