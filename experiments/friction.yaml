@@ -12,11 +12,14 @@ output: results/friction
 # lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s. This chain fixes the
 # two model choices of docs/stacking.md round N: the seed's real 2.5 x 2.0 mm cross-section
 # (two spheres per station) and EDEM's rolling-friction lever (contact point to centre of
-# mass), so that rr_* are the paper's EDEM coefficients and compare with its 0.062.
+# mass), so that rr_* are the paper's EDEM coefficients and compare with its 0.062. The
+# floor is the box's own plexiglass bottom (the paper's topless plexiglass cube; Table 1 lists
+# no other geometry material), so it takes the seed-wall values (round P).
 fixed:
   seed_rows: 2
   seed_spheres: 9        # 9 stations: 0.25 mm waists, ~35 % cheaper than 11 (round N)
   rolling_lever: body
+  floor_material: wall
 quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (docs/stacking.md)
   n_seeds: 150
   seed_spheres: 7
@@ -27,12 +30,13 @@ quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (
   collapse_max_time: 0.6
   stop_vmax: 0.02        # of the pile; 0.05 (0.1 before the stop watched the pile only) left piles moving
 run: {timeout_s: 1800, retries: 1}
-# Plackett-Burman screen of the Table 1 contact parameters plus the seed-floor friction.
-# Seed-seed static and rolling friction span the paper's Table 1 ranges (0.42-0.70,
-# 0.04-0.10, EDEM coefficients); the others span plausible values around Table 1. Cohesion
-# (the surface moisture of sprouted seeds) is left out: with the EDEM lever friction alone
-# reaches the high 30s, and cohesion strong enough to matter makes a 600-seed pile bimodal
-# (a collapsed slope or a standing block, SD 7-10 deg per run; docs/stacking.md round L).
+# Plackett-Burman screen of the six Table 1 contact parameters (seed-plexiglass covers the
+# walls and the floor). Seed-seed static and rolling friction span the paper's Table 1 ranges
+# (0.42-0.70, 0.04-0.10, EDEM coefficients); the others span plausible values around
+# Table 1. Cohesion (the surface moisture of sprouted seeds) is left out: with the EDEM
+# lever friction alone reaches the high 30s, and cohesion strong enough to matter makes a
+# 600-seed pile bimodal (a collapsed slope or a standing block, SD 7-10 deg per run;
+# docs/stacking.md round L).
 screen:
   factors:
     mu_seed_seed: {low: 0.42, high: 0.70}
@@ -41,7 +45,6 @@ screen:
     mu_seed_wall: {low: 0.20, high: 0.50}
     rr_seed_wall: {low: 0.05, high: 0.22}
     e_seed_wall: {low: 0.30, high: 0.70}
-    mu_seed_floor: {low: 0.24, high: 0.60}
   design: {type: pb, runs: 12, seed: 11}
   alpha: 0.10
   max_factors: 2
@@ -52,7 +55,6 @@ ascent:
     mu_seed_seed: {low: 0.10, high: 0.80}
     rr_seed_seed: {low: 0.0, high: 0.20}
     mu_seed_wall: {low: 0.10, high: 0.80}
-    mu_seed_floor: {low: 0.10, high: 0.80}
     rr_seed_wall: {low: 0.0, high: 0.30}
     e_seed_seed: {low: 0.10, high: 0.90}
     e_seed_wall: {low: 0.10, high: 0.90}

@@ -6,7 +6,7 @@ Each row holds the natural value of every deck parameter, so a row is a complete
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -78,7 +78,7 @@ def plan_runs(spec: CampaignSpec, test: PhysicalTest) -> pd.DataFrame:
                         spec.replicates, seed_key=(spec.design.seed,))
     groups = {**{n: "fixed" for n in spec.fixed}, **{n: "factors" for n in spec.factors},
               **{n: "conditions" for n in spec.conditions}}
-    check_table(table, parameters, groups)
+    check_table(table, parameters, groups, getattr(test, "unused", None))
     return table
 
 
@@ -117,12 +117,19 @@ def build_table(
 
 
 def check_table(table: pd.DataFrame, parameters: Mapping[str, Parameter],
-                groups: Mapping[str, str]) -> None:
-    """Every planned value must be inside its parameter's allowed range.
+                groups: Mapping[str, str],
+                unused: Callable[[Mapping[str, Value]], Mapping[str, str]] | None = None) -> None:
+    """Every planned value must be inside its parameter's allowed range, and no value the
+    spec gives may be one the deck ignores for that run (``unused``, the test's ``unused``).
 
-    ``groups`` names where a value came from (``fixed``, ``factors``...) for the error message.
+    ``groups`` names where a value came from (``fixed``, ``factors``...) for the error message;
+    ``unused`` maps a run's values to the parameters its deck ignores, each with the reason.
     """
     for row in table.to_dict("records"):
+        ignored = unused({n: row[n] for n in parameters}) if unused else {}
+        for name in sorted(set(groups) & set(ignored)):
+            raise RicecalError(f"{groups[name]}.{name}: has no effect: {ignored[name]} "
+                               f"(run {row['run']}); leave it out")
         for name, parameter in parameters.items():
             value = row[name]
             if isinstance(value, float) and parameter.integer and value.is_integer():

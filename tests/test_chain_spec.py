@@ -71,3 +71,14 @@ def test_given_surface_ranges_win() -> None:
 def test_ascent_limits_validated() -> None:
     with pytest.raises(ValueError, match="must be below"):
         AscentStage(limits={"a": {"low": 2, "high": 1}})
+
+
+def test_screen_side_of_target_is_known_only_when_every_run_lies_on_it() -> None:
+    """The ascent trusts the screen for its direction only when all runs lay on one side."""
+    def screen(low: float, high: float) -> ScreenResult:
+        return ScreenResult(pd.DataFrame(), ["a"], {"a": (0.4, 0.6)}, (low + high) / 2,
+                            (low, high))
+    assert screen(28.0, 39.0).side_of(41.41) == -1  # all below: climb
+    assert screen(43.0, 90.0).side_of(41.41) == 1  # all above: descend
+    assert screen(30.0, 90.0).side_of(41.41) == 0  # straddles (a jammed bed at 90): ask a run
+    assert screen(float("nan"), float("nan")).side_of(41.41) == 0

@@ -325,3 +325,35 @@ def test_edem_rolling_coefficients_are_scaled_by_the_seed_lever(tmp_path, rows) 
     assert 1.6 * wall < body["rr_ss"] / 0.062 < 2.6 * wall
     info = json.loads((tmp_path / "body" / "stacking_plan.json").read_text())
     assert info["rolling_factors"] == pytest.approx([body["rr_ss"] / 0.062, wall])
+
+
+def test_a_plexiglass_floor_takes_the_seed_wall_contact_values(tmp_path) -> None:
+    """floor_material wall: the floor row of the deck's contact tables holds the seed-wall
+    restitution, friction and rolling friction; own: the *_seed_floor values."""
+    values = {"e_seed_wall": 0.61, "mu_seed_wall": 0.43, "rr_seed_wall": 0.17,
+              "e_seed_floor": 0.33, "mu_seed_floor": 0.27, "rr_seed_floor": 0.05}
+    for material, expected in (("own", (0.33, 0.27, 0.05)), ("wall", (0.61, 0.43, 0.17))):
+        run = tmp_path / material
+        StackingTest().prepare(SMALL | values | {"floor_material": material}, run)
+        setup = _setup_values(run / "setup.in")
+        assert (setup["e_sf"], setup["mu_sf"], setup["rr_sf"]) == expected
+        deck = render_deck("stacking.in.j2", {k: p.default for k, p in PARAMETERS.items()}
+                           | values | {"floor_material": material}, PARAMETERS)
+        # the floor is atom type 3: its column and row read the setup variables
+        assert "0.61 0.5 0.5 &\n    ${e_sf} 0.5 0.5" in deck
+        assert "0.43 0.3 0.3 &\n    ${mu_sf} 0.3 0.3" in deck
+
+
+def test_a_spec_may_not_set_a_floor_value_a_plexiglass_floor_ignores(tmp_path) -> None:
+    from ricecal.plan import plan_runs
+    from ricecal.spec import load_spec
+
+    spec = tmp_path / "c.yaml"
+    spec.write_text("name: c\ntest: stacking\nfixed: {floor_material: wall}\n"
+                    "factors:\n  mu_seed_floor: {low: 0.3, high: 0.5}\n"
+                    "design: {type: full}\n")
+    with pytest.raises(RicecalError, match=r"^factors\.mu_seed_floor: has no effect: "
+                                           r"floor_material is 'wall'"):
+        plan_runs(load_spec(spec), StackingTest())
+    spec.write_text(spec.read_text().replace("wall", "own"))
+    assert len(plan_runs(load_spec(spec), StackingTest())) == 2

@@ -64,7 +64,7 @@ class StageContext:
         table = build_table(self.test, base, points, factors, None, replicates,
                             seed_key=(stage,))
         groups = {**{n: "fixed" for n in base}, **{n: stage for n in factors}}
-        check_table(table, self.test.parameters(), groups)
+        check_table(table, self.test.parameters(), groups, getattr(self.test, "unused", None))
         result = execute_table(self.test, table, self.case_dir / stage, self.settings,
                                workers=self.workers, scheduler=self.scheduler,
                                progress=self.progress, label=f"{self.case_dir.name}/{stage}",
@@ -98,6 +98,12 @@ class ScreenResult:
     chosen: list[str]
     ranges: dict[str, tuple[float, float]]
     mean_response: float
+    response_range: tuple[float, float] = (float("nan"), float("nan"))
+
+    def side_of(self, target: float) -> int:
+        """+1 if every screen run lay above ``target``, -1 if every one lay below, else 0."""
+        low, high = self.response_range
+        return 1 if low > target else -1 if high < target else 0
 
 
 def run_screen(ctx: StageContext, stage: ScreenStage) -> ScreenResult:
@@ -118,8 +124,9 @@ def run_screen(ctx: StageContext, stage: ScreenStage) -> ScreenResult:
     chosen = (significant or effects["factor"].tolist()[:1])[: stage.max_factors]
     stage_dir = ctx.case_dir / "screen"
     write_csv_atomic(stage_dir / "effects.csv", effects)
+    responses = data[ctx.response].astype(float)
     return ScreenResult(effects, chosen, {n: ranges[n] for n in chosen},
-                        float(data[ctx.response].mean()))
+                        float(responses.mean()), (float(responses.min()), float(responses.max())))
 
 
 def _coded_frame(data: pd.DataFrame, ranges: Mapping[str, tuple[float, float]]) -> pd.DataFrame:
@@ -142,15 +149,22 @@ def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> A
     """Walk from the screen centre along the steepest path toward the target; keep the step
     whose response is closest to it (stop rule of :func:`ricecal.doe.ascent_stop`)."""
     coefs = dict(zip(screen.effects["factor"], screen.effects["coef"], strict=True))
-    # Which way to go is decided by a run at the path's start (the screen centre), not by the
-    # screen's mean: the mean of a two-level screen can sit on the other side of the target
-    # (e.g. with jammed beds at 90 degrees among its runs).
-    start = pd.DataFrame([{**{n: (lo + hi) / 2 for n, (lo, hi) in screen.ranges.items()},
-                           "point_type": "step0"}])
-    centre = ctx.execute("ascent", start, screen.chosen, stage.replicates, max_unmeasured=1.0)
-    start_response = (float(centre[ctx.response].astype(float).mean()) if len(centre)
-                      else screen.mean_response)  # unmeasurable start: the screen's mean
-    maximize = start_response < ctx.target
+    # Which way to go: when every screen run lay on one side of the target, that side; else
+    # a run at the path's start (the screen centre) decides, not the screen's mean, which can
+    # sit on the other side of the target (e.g. with jammed beds at 90 degrees among its
+    # runs). The path's first point is that start, so a known direction runs it together with
+    # the steps (one round of runs fewer); a separate start run comes back from the cache.
+    side = screen.side_of(ctx.target)
+    if side:
+        maximize = side < 0
+    else:
+        start = pd.DataFrame([{**{n: (lo + hi) / 2 for n, (lo, hi) in screen.ranges.items()},
+                               "point_type": "step0"}])
+        centre = ctx.execute("ascent", start, screen.chosen, stage.replicates,
+                             max_unmeasured=1.0)
+        start_response = (float(centre[ctx.response].astype(float).mean()) if len(centre)
+                          else screen.mean_response)  # unmeasurable start: the screen's mean
+        maximize = start_response < ctx.target
     limits = {n: (float(f.low), float(f.high)) for n, f in stage.limits.items()}
     path = doe.steepest_ascent({n: coefs[n] for n in screen.chosen}, screen.ranges,
                                base_step=stage.base_step, n_steps=stage.steps, maximize=maximize,

@@ -46,9 +46,10 @@ def youngs_modulus(shear_modulus: float, poisson: float) -> float:
 class PhysicalTest(Protocol):
     """A test the campaign can run without knowing which one it is.
 
-    Optional members: ``report_artifacts(run_dir, dest, target)`` (figures for a report) and
+    Optional members: ``report_artifacts(run_dir, dest, target)`` (figures for a report),
     ``censored_flag`` (a response that is 1 when the main response is a convention, not a
-    measurement; such runs stay out of scatter estimates).
+    measurement; such runs stay out of scatter estimates) and ``unused(params)`` (the
+    parameters the deck ignores for those values, each with why; a spec may not set them).
     """
 
     name: str

@@ -65,6 +65,10 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("rr_seed_seed", 0.07, 0.0, 1.0, doc="rolling friction seed-seed"),
     _P("rr_seed_wall", 0.22, 0.0, 1.0, doc="rolling friction seed-plexiglass"),
     _P("rr_seed_floor", 0.22, 0.0, 1.0, doc="rolling friction seed-floor"),
+    _P("floor_material", "own", choices=("own", "wall"),
+       doc="own: the floor's contacts take e/mu/rr_seed_floor; wall: the floor is the walls' "
+           "plexiglass (the paper's topless plexiglass box), its contacts take the seed-wall "
+           "values and the *_seed_floor ones are unused (docs/stacking.md round P)"),
     _P("rolling_model", "epsd2", choices=("epsd2", "cdt", "epsd")),
     _P("rolling_lever", "sphere", choices=("sphere", "body"),
        doc="sphere: rr_* are LIGGGHTS coefficients (lever = the spheres' effective radius); "
@@ -92,7 +96,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("settle_max_time", 1.0, 0.1, 5.0, doc="cap of the settling stage (s)"),
     _P("min_collapse_time", 0.3, 0.0, 2.0, doc="s after the lift before KE checks"),
     _P("collapse_max_time", 1.5, 0.1, 5.0, doc="cap of the collapse stage (s)"),
-    _P("neighbor_skin", 0.5e-3, 0.1e-3, 2.0e-3, doc="neighbour list skin (m)"),
+    _P("neighbor_skin", 1.0e-3, 0.1e-3, 2.0e-3,
+       doc="neighbour list skin (m); 1 mm (about a sphere radius) halves the list builds "
+           "of 0.5 mm, 13 % less time per step; 1.5 mm is no faster (docs/stacking.md round P)"),
     _P("dump_interval", 0.05, 0.001, 1.0, doc="s between dump frames"),
     _P("vtk_output", "no", choices=("no", "yes")),
     _P("random_seed", 0, 0, 2**31 - 1, integer=True,
@@ -100,6 +106,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
 )}
 
 STATE_KEYS = {s: f"mix_{s}" for s in STATES}
+
+#: The floor's contact parameters, unused with ``floor_material: wall``.
+FLOOR_PARAMETERS = ("e_seed_floor", "mu_seed_floor", "rr_seed_floor")
 
 #: A bed that stays standing when the baffle is lifted (few spheres leave the box and no
 #: straight slope forms) has a vertical face: its angle is reported as 90 degrees with
@@ -144,6 +153,21 @@ class StackingPlan:
 
 def _values(params: Mapping[str, Value]) -> dict[str, Value]:
     return with_defaults("stacking", PARAMETERS, params)
+
+
+def floor_contact(v: Mapping[str, Value]) -> tuple[float, float, float]:
+    """Restitution, static and rolling friction (``rr_*`` terms) of the seed-floor contact."""
+    side = "wall" if v["floor_material"] == "wall" else "floor"
+    return (float(v[f"e_seed_{side}"]), float(v[f"mu_seed_{side}"]),
+            float(v[f"rr_seed_{side}"]))
+
+
+def unused_parameters(params: Mapping[str, Value]) -> dict[str, str]:
+    """Parameters the deck ignores for these values, with why (a spec that sets one errs)."""
+    if _values(params)["floor_material"] != "wall":
+        return {}
+    return {n: "floor_material is 'wall', the floor takes the seed-wall value"
+            for n in FLOOR_PARAMETERS}
 
 
 def rolling_factors(seeds: Mapping[str, SeedModel], counts: Mapping[str, int],
@@ -209,6 +233,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
     """
     v = _values(params)
     b, dt = p.box, p.dt / 2 ** (attempt - 1)
+    e_floor, mu_floor, rr_floor = floor_contact(v)
     margin = 0.01
     check = _steps(float(v["check_interval"]), dt)
     n = int(v["n_seeds"])
@@ -227,7 +252,8 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
         "E_seed": p.youngs_seed, "E_wall": p.youngs_wall,
         "rr_ss": float(v["rr_seed_seed"]) * p.rolling_factors[0],
         "rr_sw": float(v["rr_seed_wall"]) * p.rolling_factors[1],
-        "rr_sf": float(v["rr_seed_floor"]) * p.rolling_factors[1],
+        "rr_sf": rr_floor * p.rolling_factors[1],
+        "e_sf": e_floor, "mu_sf": mu_floor,
         "dt": dt,
         "ins_every": ins_every, "ins_extrude": extrude,
         "ins_seed": prime_seed("stacking", "insert", int(v["random_seed"])),
@@ -278,6 +304,9 @@ class StackingTest:
 
     def parameters(self) -> Mapping[str, Parameter]:
         return PARAMETERS
+
+    def unused(self, params: Mapping[str, Value]) -> dict[str, str]:
+        return unused_parameters(params)
 
     def prepare(self, params: Mapping[str, Value], run_dir: Path) -> None:
         run_dir = Path(run_dir)

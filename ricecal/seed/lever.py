@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ricecal.errors import RicecalError
-from ricecal.seed.volume import bounding_extent
+from ricecal.seed.volume import union_volume_mc
 
 
 @dataclass(frozen=True)
@@ -61,15 +61,6 @@ def _surface_points(centers: np.ndarray, radii: np.ndarray, n: int,
     return pts[keep], owner[keep]
 
 
-def _centre_of_mass(centers: np.ndarray, radii: np.ndarray, n: int,
-                    rng: np.random.Generator) -> np.ndarray:
-    """Centre of the union of spheres (uniform density), by Monte-Carlo sampling."""
-    lo, hi = bounding_extent(centers, radii)
-    pts = lo + (hi - lo) * rng.random((n, 3))
-    inside = (np.linalg.norm(pts[:, None, :] - centers[None], axis=2) < radii[None]).any(1)
-    return pts[inside].mean(axis=0)
-
-
 def rolling_lever(centers: np.ndarray, radii: np.ndarray, *, samples: int = 100_000,
                   seed: int = 0) -> RollingLever:
     """Mean lever arms of a multi-sphere particle (sphere centres ``(n, 3)``, radii, metres)."""
@@ -79,7 +70,7 @@ def rolling_lever(centers: np.ndarray, radii: np.ndarray, *, samples: int = 100_
         raise RicecalError("rolling_lever: need matching centres and positive radii")
     rng = np.random.default_rng(seed)
     pts, owner = _surface_points(c, r, samples, rng)
-    com = _centre_of_mass(c, r, samples, rng)
+    com = union_volume_mc(c, r, samples, seed=seed)[1]
     rs = r[owner]
     partner = rng.permutation(rs)
     return RollingLever(arm=float(np.linalg.norm(pts - com, axis=1).mean()),
