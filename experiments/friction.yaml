@@ -9,14 +9,16 @@ target_source: "measured: mean of 3 stacking tests (paper)"
 output: results/friction
 # Model defaults (ricecal/physical/stacking.py; the study in docs/stacking.md): 600 seeds,
 # G = 2.16e6 Pa (Table 1 / 50, for a 4.5x longer time step), Table 1 contact values, baffle
-# lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s. This chain fixes the
-# two model choices of docs/stacking.md round N: the seed's real 2.5 x 2.0 mm cross-section
-# (two spheres per station) and EDEM's rolling-friction lever (contact point to centre of
-# mass), so that rr_* are the paper's EDEM coefficients and compare with its 0.062. The
-# floor is the box's own plexiglass bottom (the paper's topless plexiglass cube; Table 1 lists
-# no other geometry material), so it takes the seed-wall values (round P).
+# lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s. This chain uses EDEM's
+# rolling-friction lever (contact point to centre of mass, docs/stacking.md round N), so
+# that rr_* are the paper's EDEM coefficients and compare with its 0.062. The floor is the
+# box's own plexiglass bottom (the paper's topless plexiglass cube; Table 1 lists no other
+# geometry material), so it takes the seed-wall values (round P). The seed is one row of
+# 9 stations: the two-row seed (the exact 2.5 x 2.0 mm section) costs 2.2x as much per run
+# (a 55-minute chain) and no difference in the angle between the two has shown beyond the
+# run-to-run scatter (round P).
 fixed:
-  seed_rows: 2
+  seed_rows: 1
   seed_spheres: 9        # 9 stations: 0.25 mm waists, ~35 % cheaper than 11 (round N)
   rolling_lever: body
   floor_material: wall
@@ -69,7 +71,7 @@ surface:
 # secant steps on single runs (or pairs) chase noise (docs/stacking.md). The runs go to
 # verification.
 verify:
-  replicates: 4   # two-row piles scatter by 1-3 deg (round N); 4 keep the chain inside 45 min
+  replicates: 6   # one pile scatters by ~5 deg (SD, chaos: round P); 6 give a 2 deg standard error
   tolerance: 0.02
 paper:
   mu_seed_seed: 0.644
