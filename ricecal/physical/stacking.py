@@ -97,8 +97,8 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("min_collapse_time", 0.3, 0.0, 2.0, doc="s after the lift before KE checks"),
     _P("collapse_max_time", 1.5, 0.1, 5.0, doc="cap of the collapse stage (s)"),
     _P("neighbor_skin", 0.5e-3, 0.1e-3, 2.0e-3,
-       doc="neighbour list skin (m); 1 mm halves the list builds but made chain runs "
-           "~17 % slower per simulated second (docs/stacking.md round P)"),
+       doc="neighbour list skin (m); 1 mm halves the list builds but was no faster per "
+           "simulated second in paired chain runs (docs/stacking.md round P)"),
     _P("dump_interval", 0.05, 0.001, 1.0, doc="s between dump frames"),
     _P("vtk_output", "no", choices=("no", "yes")),
     _P("random_seed", 0, 0, 2**31 - 1, integer=True,
