@@ -1,12 +1,13 @@
 # Sensitivity of the stacking angle to seed shape and box size at the calibrated point of
-# round O (results/friction/calibration.json of `make calibrate-friction`, session 6:
-# mu_seed_seed 0.609, mu_seed_wall 0.434, two-row seeds of 9 stations, EDEM rolling lever),
-# one change at a time against the chain's own 4 verification runs (36.1 deg, SD 2.0).
+# round Q (results/friction/calibration.json of `make calibrate-friction`, session 7:
+# rr_seed_seed 0.13, mu_seed_wall 0.511, one-row seeds of 9 stations, EDEM rolling lever,
+# plexiglass floor), one change at a time, two piles each, against the chain's own 5
+# verification piles (40.8 deg, SD 7.1).
 # Run: .venv/bin/ricecal run experiments/friction-sensitivity.yaml --out results/friction-sensitivity
-# (6 runs, about 12 min on 2 cores; round O of docs/stacking.md)
+# (12 runs, about 17 min on 2 cores; round Q of docs/stacking.md)
 name: friction_sensitivity
 test: stacking
-fixed: {rolling_lever: body, mu_seed_seed: 0.6087, mu_seed_wall: 0.4343}
+fixed: {rolling_lever: body, floor_material: wall, rr_seed_seed: 0.13, mu_seed_wall: 0.5114}
 factors:
   seed_spheres: {low: 7, high: 11}
   seed_rows: {low: 1, high: 2}
@@ -15,11 +16,11 @@ factors:
 design:
   type: points
   points:
-    - {seed_spheres: 7, seed_rows: 2, box_depth_seeds: 3.0, n_seeds: 600}    # coarser seed
-    - {seed_spheres: 11, seed_rows: 2, box_depth_seeds: 3.0, n_seeds: 600}   # finer seed
-    - {seed_spheres: 9, seed_rows: 1, box_depth_seeds: 3.0, n_seeds: 600}    # round section
-    - {seed_spheres: 9, seed_rows: 2, box_depth_seeds: 2.0, n_seeds: 600}    # narrower box, taller bed
-    - {seed_spheres: 9, seed_rows: 2, box_depth_seeds: 4.5, n_seeds: 600}    # deeper box, lower bed
-    - {seed_spheres: 9, seed_rows: 2, box_depth_seeds: 3.0, n_seeds: 1000}   # the paper's 1000 seeds
-replicates: 1
+    - {seed_spheres: 7, seed_rows: 1, box_depth_seeds: 3.0, n_seeds: 600}    # coarser seed
+    - {seed_spheres: 11, seed_rows: 1, box_depth_seeds: 3.0, n_seeds: 600}   # finer seed
+    - {seed_spheres: 9, seed_rows: 2, box_depth_seeds: 3.0, n_seeds: 600}    # flat section (two rows)
+    - {seed_spheres: 9, seed_rows: 1, box_depth_seeds: 2.0, n_seeds: 600}    # narrower box, taller bed
+    - {seed_spheres: 9, seed_rows: 1, box_depth_seeds: 4.5, n_seeds: 600}    # deeper box, lower bed
+    - {seed_spheres: 9, seed_rows: 1, box_depth_seeds: 3.0, n_seeds: 1000}   # the paper's 1000 seeds
+replicates: 2
 run: {timeout_s: 1800, retries: 1}

@@ -15,6 +15,7 @@ from ricecal.parse import (
     read_mesh_force,
     read_table,
     read_thermo,
+    read_unstable,
 )
 
 DUMP = """ITEM: TIMESTEP
@@ -127,3 +128,13 @@ def test_a_retried_deck_counts_insertions_of_its_last_attempt_only(tmp_path: Pat
     old.write_text(insert.format(300) + insert.format(300))
     assert read_inserted(old) == 600 and read_attempts(old) == []
     assert read_attempts(tmp_path / "none.log") == [] and read_inserted(tmp_path / "x") is None
+    # the retry succeeded: its last attempt logged no blow-up (the first one's line is past)
+    assert not read_unstable(log) and not read_unstable(tmp_path / "none.log")
+    # a deck out of retries logs the blow-up in its last attempt; the echoed command that
+    # prints it (LIGGGHTS echoes input lines into the log) does not count
+    echo = "if \"${blown} > 0\" then \"print 'RICECAL unstable attempt ${attempt} time ${t}'\"\n"
+    last = tmp_path / "last.log"
+    last.write_text("RICECAL attempt 1 dt 2.4e-05\n" + echo + insert.format(90))
+    assert not read_unstable(last)
+    last.write_text(last.read_text() + "RICECAL unstable attempt 1 time 0.1 atoms 20\n")
+    assert read_unstable(last)

@@ -1,7 +1,13 @@
 """Readers for what LIGGGHTS writes: custom dumps, thermo logs, fix print / ave/time tables."""
 
 from ricecal.parse.dump import DumpFrame, iter_frames, read_frames, read_last_frame
-from ricecal.parse.log import ThermoRun, read_attempts, read_inserted, read_thermo
+from ricecal.parse.log import (
+    ThermoRun,
+    read_attempts,
+    read_inserted,
+    read_thermo,
+    read_unstable,
+)
 from ricecal.parse.table import read_mesh_force, read_table
 
 __all__ = [
@@ -15,4 +21,5 @@ __all__ = [
     "read_mesh_force",
     "read_table",
     "read_thermo",
+    "read_unstable",
 ]

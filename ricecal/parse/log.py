@@ -59,6 +59,7 @@ def read_thermo(path: str | Path) -> list[ThermoRun]:
 _INSERTED = re.compile(r"^INFO: Particle insertion \S+: inserted (\d+) particle templates",
                        re.MULTILINE)
 _ATTEMPT = re.compile(r"^RICECAL attempt (\d+) dt (\S+)", re.MULTILINE)
+_UNSTABLE = re.compile(r"^RICECAL unstable attempt \d+ time", re.MULTILINE)
 
 
 def _last_attempt(text: str) -> str:
@@ -80,6 +81,12 @@ def read_inserted(path: str | Path) -> int | None:
     if text is None:
         return None
     return sum(int(n) for n in _INSERTED.findall(_last_attempt(text)))
+
+
+def read_unstable(path: str | Path) -> bool:
+    """Whether the last attempt of a retrying deck logged that its bed blew up (``RICECAL
+    unstable attempt N time ...``: it then stopped inserting, so fewer seeds went in)."""
+    return bool(_UNSTABLE.search(_last_attempt(_log_text(path) or "")))
 
 
 def read_attempts(path: str | Path) -> list[float]:

@@ -403,7 +403,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
-    from ricecal.parse.log import read_attempts, read_inserted
+    from ricecal.parse.log import read_attempts, read_inserted, read_unstable
 
     final = run_dir / "final.dump"
     if not final.is_file():
@@ -422,7 +422,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     steps = read_attempts(log) or [float(info.get("dt", "nan"))]
     if missing > MISSING_SEEDS * requested:
         inserted = read_inserted(log)
-        if inserted is not None and inserted >= requested:
+        if read_unstable(log) or (inserted is not None and inserted >= requested):
             raise RicecalError(
                 f"{settled}: {missing} of {requested} seeds left the domain before the baffle "
                 f"was lifted: the bed blew up at every time step tried ({len(steps)}, down to "
