@@ -159,7 +159,7 @@ def test_a_bed_that_blows_up_is_run_again_at_half_the_time_step(tmp_path) -> Non
     final = read_last_frame(runs[1] / "final.dump").atoms
     assert settled["mol"].nunique() == 60 and final["mol"].nunique() == 60
     assert out["seeds_missing"] == 0 and np.isfinite(out["angle_deg"])
-    with pytest.raises(RicecalError, match=r"seeds left the domain .* blew up at every time "
+    with pytest.raises(RicecalError, match=r"seeds are missing .* blew up at every time "
                                            r"step tried \(1, down to"):
         test.responses(runs[0])
 
@@ -271,11 +271,16 @@ def test_responses_name_a_missing_run(tmp_path) -> None:
     (None, "were not inserted"),
     ("INFO: Particle insertion ins: inserted 300 particle templates (mass 1e-4) at step 5\n"
      "INFO: Particle insertion ins: inserted 300 particle templates (mass 1e-4) at step 9\n",
-     "left the domain before the baffle was lifted"),
+     "are missing before the baffle was lifted: the bed blew up"),
+    ("RICECAL attempt 1 dt 2e-05\n"
+     "INFO: Particle insertion ins: inserted 300 particle templates (mass 1e-4) at step 5\n"
+     "RICECAL unstable attempt 1 time 0.1 atoms 20\n",
+     "are missing before the baffle was lifted: the bed blew up"),
 ])
 def test_a_bed_short_of_seeds_is_refused_with_its_cause(tmp_path, log_text, message) -> None:
-    """300 seeds in the bed of 600 asked: not inserted (no log says otherwise) or blown away
-    (the log counts all 600 inserted)."""
+    """300 seeds in the bed of 600 asked: not inserted (no log says otherwise), or blown away
+    (the log counts all 600 inserted, or its last attempt logged the blow-up and stopped
+    inserting)."""
     pts = np.column_stack([np.repeat(np.arange(300) * 1e-3, 4), np.full(1200, 5e-3),
                            np.tile(np.arange(4) * 1e-3, 300) + 1e-3])
     _write_dump(tmp_path / "final.dump", pts, 0.5e-3)

@@ -424,7 +424,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         inserted = read_inserted(log)
         if read_unstable(log) or (inserted is not None and inserted >= requested):
             raise RicecalError(
-                f"{settled}: {missing} of {requested} seeds left the domain before the baffle "
+                f"{settled}: {missing} of {requested} seeds are missing before the baffle "
                 f"was lifted: the bed blew up at every time step tried ({len(steps)}, down to "
                 f"{min(steps):.3g} s; lower dt_fraction or raise unstable_retries)")
         raise RicecalError(f"{settled}: {missing} of {requested} seeds were not inserted "
