@@ -127,7 +127,9 @@ def check_table(table: pd.DataFrame, parameters: Mapping[str, Parameter],
     """
     for row in table.to_dict("records"):
         ignored = unused({n: row[n] for n in parameters}) if unused else {}
-        for name in sorted(set(groups) & set(ignored)):
+        given = sorted(set(groups) & set(ignored))
+        if given:
+            name = given[0]
             raise RicecalError(f"{groups[name]}.{name}: has no effect: {ignored[name]} "
                                f"(run {row['run']}); leave it out")
         for name, parameter in parameters.items():

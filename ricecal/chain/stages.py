@@ -83,7 +83,6 @@ class StageContext:
             self.dropped.append({"stage": stage, "run": row["run"], "run_dir": row["run_dir"],
                                  "message": row["message"]})
         return result.ledger[result.ledger["status"] == "ok"].reset_index(drop=True)
-        return result.ledger
 
 
 def _ranges(factors: Mapping[str, FactorSpec]) -> dict[str, tuple[float, float]]:
