@@ -71,7 +71,9 @@ surface:
 # secant steps on single runs (or pairs) chase noise (docs/stacking.md). The runs go to
 # verification.
 verify:
-  replicates: 6   # one pile scatters by ~5 deg (SD, chaos: round P); 6 give a 2 deg standard error
+  replicates: 10   # one 600-seed pile scatters by 5-7 deg (SD, chaos: rounds P, Q); 10 give
+                   # ~2 deg of standard error, paid for by the round the ascent saves (round R)
+  quick_replicates: 6   # keeps --quick inside 5 minutes
   tolerance: 0.02
 paper:
   mu_seed_seed: 0.644

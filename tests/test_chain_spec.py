@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from ricecal.chain.spec import AscentStage, SurfaceStage, load_chain
+from ricecal.chain.spec import AscentStage, SurfaceStage, VerifyStage, load_chain
 from ricecal.chain.stages import AscentResult, ScreenResult, surface_ranges
 from ricecal.errors import RicecalError
 from ricecal.spec import FactorSpec
@@ -82,3 +83,28 @@ def test_screen_side_of_target_is_known_only_when_every_run_lies_on_it() -> None
     assert screen(43.0, 90.0).side_of(41.41) == 1  # all above: descend
     assert screen(30.0, 90.0).side_of(41.41) == 0  # straddles (a jammed bed at 90): ask a run
     assert screen(float("nan"), float("nan")).side_of(41.41) == 0
+
+
+@pytest.mark.parametrize(("angles", "side"), [
+    # 12 runs straddling 41.41: mean 34.5, SD 5.21, SE 1.51, 6.9 below: climb
+    ([26, 28, 30, 31, 33, 34, 35, 36, 38, 39, 41, 43], -1),
+    # the same with one jammed bed at 90: mean 38.4, SD 16.8, SE 4.9: not clear, ask a run
+    ([26, 28, 30, 31, 33, 34, 35, 36, 38, 39, 41, 90], 0),
+    # mean 40.0, SE 1.06: 1.41 below is inside two standard errors
+    ([36.5, 43.5] * 6, 0),
+])
+def test_screen_side_from_its_mean_when_runs_straddle(angles: list[float], side: int) -> None:
+    """A balanced screen's mean estimates its centre with SE = SD / sqrt(n) (numbers above
+    worked by hand); two standard errors off the target fix the direction."""
+    a = np.array(angles, dtype=float)
+    se = a.std(ddof=1) / len(a) ** 0.5
+    result = ScreenResult(pd.DataFrame(), ["a"], {"a": (0.4, 0.6)}, float(a.mean()),
+                          (float(a.min()), float(a.max())), float(se))
+    assert result.side_of(41.41) == side
+
+
+def test_quick_verification_count() -> None:
+    """``--quick`` uses ``quick_replicates`` when given, else the full count."""
+    assert VerifyStage(replicates=10, quick_replicates=6).count(quick=True) == 6
+    assert VerifyStage(replicates=10, quick_replicates=6).count(quick=False) == 10
+    assert VerifyStage(replicates=10).count(quick=True) == 10

@@ -88,7 +88,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     refine = run_refine(ctx, spec.refine, surface) if spec.refine else None
     if refine is not None:
         point = refine.point
-    verify = run_verify(ctx, spec.verify, point)
+    verify = run_verify(ctx, spec.verify.count(quick), point)
     rel_error = abs(verify.mean - target) / abs(target)
     scatter = verification_scatter(
         *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,

@@ -86,7 +86,12 @@ class VerifyStage(_Model):
     """Runs at the solution with fresh random seeds."""
 
     replicates: Annotated[int, Field(ge=1, le=20)] = 2
+    quick_replicates: Annotated[int, Field(ge=1, le=20)] | None = None  # with --quick
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 0.02
+
+    def count(self, quick: bool) -> int:
+        """Verification runs: ``quick_replicates`` under ``--quick`` when given."""
+        return self.quick_replicates if quick and self.quick_replicates else self.replicates
 
 
 class MeasuredSpec(_Model):

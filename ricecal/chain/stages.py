@@ -23,7 +23,6 @@ from ricecal.chain.spec import (
     ScreenStage,
     SurfaceStage,
     SweepStage,
-    VerifyStage,
 )
 from ricecal.doe.coding import NATURAL_SUFFIX
 from ricecal.errors import RicecalError
@@ -98,11 +97,16 @@ class ScreenResult:
     ranges: dict[str, tuple[float, float]]
     mean_response: float
     response_range: tuple[float, float] = (float("nan"), float("nan"))
+    response_se: float = float("nan")  # standard error of mean_response (SD of the runs / sqrt n)
 
     def side_of(self, target: float) -> int:
-        """+1 if every screen run lay above ``target``, -1 if every one lay below, else 0."""
+        """+1 if the screen lies above ``target`` (every run, or its mean by more than two
+        standard errors: a balanced design's mean estimates its centre), -1 below, else 0."""
         low, high = self.response_range
-        return 1 if low > target else -1 if high < target else 0
+        if low > target or high < target:
+            return 1 if low > target else -1
+        gap = self.mean_response - target
+        return int(np.sign(gap)) if abs(gap) > 2 * self.response_se else 0
 
 
 def run_screen(ctx: StageContext, stage: ScreenStage) -> ScreenResult:
@@ -125,7 +129,8 @@ def run_screen(ctx: StageContext, stage: ScreenStage) -> ScreenResult:
     write_csv_atomic(stage_dir / "effects.csv", effects)
     responses = data[ctx.response].astype(float)
     return ScreenResult(effects, chosen, {n: ranges[n] for n in chosen},
-                        float(responses.mean()), (float(responses.min()), float(responses.max())))
+                        float(responses.mean()), (float(responses.min()), float(responses.max())),
+                        float(responses.std(ddof=1) / np.sqrt(len(responses))))
 
 
 def _coded_frame(data: pd.DataFrame, ranges: Mapping[str, tuple[float, float]]) -> pd.DataFrame:
@@ -148,11 +153,11 @@ def run_ascent(ctx: StageContext, stage: AscentStage, screen: ScreenResult) -> A
     """Walk from the screen centre along the steepest path toward the target; keep the step
     whose response is closest to it (stop rule of :func:`ricecal.doe.ascent_stop`)."""
     coefs = dict(zip(screen.effects["factor"], screen.effects["coef"], strict=True))
-    # Which way to go: when every screen run lay on one side of the target, that side; else
-    # a run at the path's start (the screen centre) decides, not the screen's mean, which can
-    # sit on the other side of the target (e.g. with jammed beds at 90 degrees among its
-    # runs). The path's first point is that start, so a known direction runs it together with
-    # the steps (one round of runs fewer); a separate start run comes back from the cache.
+    # Which way to go: the screen's side of the target when it is clear (every run on one
+    # side, or the mean two standard errors off it); else a run at the path's start (the
+    # screen centre) decides, as when jammed beds at 90 degrees pull the mean across. The
+    # path's first point is that start, so a known direction runs it together with the steps
+    # (one round of runs fewer); a separate start run comes back from the cache.
     side = screen.side_of(ctx.target)
     if side:
         maximize = side < 0
@@ -362,10 +367,10 @@ class VerifyResult:
         return float(np.mean(self.responses))
 
 
-def run_verify(ctx: StageContext, stage: VerifyStage, point: Mapping[str, float]) -> VerifyResult:
-    """Fresh realisations at the solution."""
+def run_verify(ctx: StageContext, replicates: int, point: Mapping[str, float]) -> VerifyResult:
+    """``replicates`` fresh realisations at the solution."""
     points = pd.DataFrame([{**point, "point_type": "verify"}])
-    ledger = ctx.execute("verify", points, list(point), stage.replicates)
+    ledger = ctx.execute("verify", points, list(point), replicates)
     return VerifyResult(dict(point), ledger[ctx.response].astype(float).tolist(),
                         ledger["run_dir"].tolist())
 
