@@ -41,21 +41,28 @@ def _check_record(record: dict, out: Path, response: str, target_key: str, targe
     assert (out / "surface" / "anova.txt").read_text().count("Source") == 2
 
 
-def _pooled_sd_from_folders(run_dirs: list[str], response: str) -> tuple[float, int]:
-    """Pooled SD over runs whose params.json agree except for their random seeds (jammed
-    beds, whose 90 degrees is a convention, left out)."""
-    groups: dict[str, list[float]] = {}
+def _measured_from_folders(run_dirs: list[str], response: str) -> list[tuple[dict, float]]:
+    """(params.json parameters, response) of every run folder with a measured response
+    (jammed beds, whose 90 degrees is a convention, and unmeasurable runs left out)."""
+    out = []
     for d in run_dirs:
         if not (Path(d) / "result.json").is_file():
             continue  # an unmeasurable run (failure.json)
-        result = json.loads((Path(d) / "result.json").read_text())
-        responses = result.get("responses", {})
+        responses = json.loads((Path(d) / "result.json").read_text()).get("responses", {})
         if response not in responses or responses.get("jammed") == 1:
             continue
         params = json.loads((Path(d) / "params.json").read_text())["params"]
+        out.append((params, float(responses[response])))
+    return out
+
+
+def _pooled_sd_from_folders(run_dirs: list[str], response: str) -> tuple[float, int]:
+    """Pooled SD over runs whose params.json agree except for their random seeds."""
+    groups: dict[str, list[float]] = {}
+    for params, value in _measured_from_folders(run_dirs, response):
         key = json.dumps({k: v for k, v in params.items() if not k.startswith("random_seed")},
                          sort_keys=True)
-        groups.setdefault(key, []).append(float(result["responses"][response]))
+        groups.setdefault(key, []).append(value)
     sum_sq = sum(float(np.sum((np.array(v) - np.mean(v)) ** 2)) for v in groups.values())
     dof = sum(len(v) - 1 for v in groups.values())
     return (np.sqrt(sum_sq / dof) if dof else float("nan")), dof
@@ -82,10 +89,16 @@ def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     assert record["scatter"]["sd"] == pytest.approx(sd)
     assert isinstance(record["surface_fit"]["lack_of_fit"], dict | None)
     assert 0.0 <= record["surface_fit"]["model_p"] <= 1.0
+    # the all-runs model: fitted to every measured run, in the six screened factors
+    pooled = record["pooled_fit"]
+    assert pooled["runs"] == len(_measured_from_folders(record["run_dirs"], "angle_deg"))
+    assert set(pooled["factors"]) == set(spec["screen"]["factors"])
+    assert pooled["ci95"][0] <= pooled["prediction"] <= pooled["ci95"][1]
     reach = record["reach"]
     assert reach["groups"] >= 2 and reach["lowest"]["mean"] <= reach["highest"]["mean"]
     report = (out / "report.md").read_text()
     assert "Surface fit (reduced model)" in report
+    assert "All runs, one model" in report
     assert "Reach:" in report or "out of reach" in report or "Reach not shown" in report
     # the reach verdict matches the groups' own bounds: a set "clearly above" the target has
     # its mean above it at least

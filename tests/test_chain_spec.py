@@ -108,3 +108,15 @@ def test_quick_verification_count() -> None:
     assert VerifyStage(replicates=10, quick_replicates=6).count(quick=True) == 6
     assert VerifyStage(replicates=10, quick_replicates=6).count(quick=False) == 10
     assert VerifyStage(replicates=10).count(quick=True) == 10
+
+
+def test_paper_size_chain_is_the_default_chain_at_1000_seeds() -> None:
+    """experiments/friction-paper-size.yaml changes only the seed count, its verification
+    count, its name and its output folder."""
+    root = Path(__file__).resolve().parents[1] / "experiments"
+    default = load_chain(root / "friction.yaml").model_dump()
+    paper = load_chain(root / "friction-paper-size.yaml").model_dump()
+    assert paper["fixed"] == {**default["fixed"], "n_seeds": 1000}
+    assert paper["verify"]["replicates"] == 6
+    changed = {k for k in default if default[k] != paper[k]}
+    assert changed == {"name", "output", "fixed", "verify"}

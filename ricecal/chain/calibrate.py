@@ -8,6 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from ricecal.atomic import write_json_atomic
+from ricecal.chain.pooled import pooled_fit
 from ricecal.chain.reach import reach_summary
 from ricecal.chain.report import write_report
 from ricecal.chain.scatter import pooled_sd, verification_scatter
@@ -94,6 +95,9 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
                    getattr(test, "censored_flag", None)),
         verify.responses, target, spec.verify.tolerance)
+    defaults = {n: p.default for n, p in test.parameters().items()}
+    pooled = pooled_fit([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
+                        {**defaults, **base, **point}, getattr(test, "censored_flag", None))
     reach = reach_summary(
         [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target,
         censored=getattr(test, "censored_flag", None),
@@ -117,6 +121,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
                          bool(rel_error <= spec.verify.tolerance),
                          "tolerance": spec.verify.tolerance, "run_dirs": verify.run_dirs},
         "scatter": scatter.to_dict(),
+        "pooled_fit": None if pooled is None else pooled.to_dict(),
         "reach": reach,
         "solution": surface.solution.to_dict(),
         "surface_ranges": {n: list(r) for n, r in ranges.items()},

@@ -46,6 +46,26 @@ def _scatter_lines(record: dict, response: str) -> list[str]:
     ]
 
 
+def _pooled_lines(record: dict, response: str) -> list[str]:
+    """The first-order model over every run, and what it says at the calibrated point."""
+    fit = record.get("pooled_fit")
+    if not fit:
+        return []
+    low, high = fit["ci95"]
+    strong = [f"{n} (p {fit['p_values'][n]:.2g})" for n in fit["factors"]
+              if fit["p_values"][n] <= 0.05]
+    runs = len(record["verification"]["replicates"])
+    return [
+        f"All runs, one model: a first-order fit of {response} in the {len(fit['factors'])} "
+        f"factors the chain varied, over its {fit['runs']} measured runs (R² {fit['r2']:.3g}, "
+        f"p {fit['model_p']:.3g}, residual SD {fit['residual_sd']:.3g}), predicts "
+        f"{fit['prediction']:.4g} at the calibrated point (95 % interval {low:.4g}–{high:.4g}), "
+        f"from every run rather than the {runs} verification runs alone. Factors at p ≤ 0.05: "
+        f"{', '.join(strong) or 'none'}.",
+        "",
+    ]
+
+
 def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path:
     """Write ``report.md`` beside ``calibration.json``."""
     response = record["response"]
@@ -87,6 +107,7 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
     if record.get("reach"):
         lines += reach_lines(record["reach"], response, record[spec.target_key])
     lines += _scatter_lines(record, response)
+    lines += _pooled_lines(record, response)
     if record.get("dropped_runs"):
         lines += ["Runs that finished but gave no measurable response (left out of the fits):",
                   ""] + [f"- {d['stage']} run {d['run']}: {d['message']}"

@@ -33,22 +33,29 @@ class Scatter:
         return asdict(self)
 
 
-def replicate_groups(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
-                     censored: str | None = None) -> list[tuple[dict, pd.Series]]:
-    """Runs grouped by equal ``parameters``: (parameter values, responses) per group.
-
-    Random-seed columns are ignored when grouping; runs whose ``censored`` column is 1 (their
-    response is a convention, e.g. a jammed bed's 90 degrees) and runs without a response are
-    left out.
-    """
+def measured_runs(ledgers: Iterable[pd.DataFrame], response: str,
+                  censored: str | None = None) -> pd.DataFrame:
+    """Every run of ``ledgers`` once (by ``run_dir``) that has a numeric ``response``, less the
+    runs whose ``censored`` column is 1 (their response is a convention, e.g. a jammed bed's
+    90 degrees)."""
     frames = [f for f in ledgers if response in f and len(f)]
     if not frames:
-        return []
+        return pd.DataFrame()
     data = pd.concat(frames, ignore_index=True)
     data = data.drop_duplicates("run_dir") if "run_dir" in data else data
     data = data[pd.to_numeric(data[response], errors="coerce").notna()]
     if censored and censored in data:
         data = data[pd.to_numeric(data[censored], errors="coerce") != 1]
+    return data.reset_index(drop=True)
+
+
+def replicate_groups(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
+                     censored: str | None = None) -> list[tuple[dict, pd.Series]]:
+    """Runs grouped by equal ``parameters``: (parameter values, responses) per group.
+
+    Random-seed columns are ignored when grouping; the runs are :func:`measured_runs`.
+    """
+    data = measured_runs(ledgers, response, censored)
     keys = [p for p in parameters if p in data and p not in SEED_PARAMETERS]
     if not keys or data.empty:
         return []
