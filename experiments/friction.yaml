@@ -67,6 +67,7 @@ surface:
   alpha: 0.05
   reduce: hierarchical
   pick: center
+  fallback: pooled   # surface not significant: solve the first-order model of all runs (round S)
 # No refinement with real runs here: one run scatters by 1-3 deg (SD) near the target, so
 # secant steps on single runs (or pairs) chase noise (docs/stacking.md). The runs go to
 # verification.

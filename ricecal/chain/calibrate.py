@@ -9,6 +9,7 @@ import pandas as pd
 
 from ricecal.atomic import write_json_atomic
 from ricecal.chain.pooled import pooled_fit
+from ricecal.chain.pooled_solve import solve_pooled
 from ricecal.chain.reach import reach_summary
 from ricecal.chain.report import write_report
 from ricecal.chain.scatter import pooled_sd, verification_scatter
@@ -89,19 +90,28 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     refine = run_refine(ctx, spec.refine, surface) if spec.refine else None
     if refine is not None:
         point = refine.point
+    defaults = {n: p.default for n, p in test.parameters().items()}
+    censored = getattr(test, "censored_flag", None)
+    bounds = {n: (float(f.low), float(f.high)) for n, f in limits.items()}
+    surface_p = float(surface.reduced.anova.loc["Model", "p"])
+    fallback = None
+    if refine is None and spec.surface.fallback == "pooled" and not surface_p <= spec.surface.alpha:
+        fallback = solve_pooled(
+            [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target, point,
+            {**defaults, **base}, bounds, alpha=spec.surface.alpha, censored=censored)
+        if fallback is not None:
+            point = {**point, **fallback.point}
     verify = run_verify(ctx, spec.verify.count(quick), point)
     rel_error = abs(verify.mean - target) / abs(target)
     scatter = verification_scatter(
         *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
-                   getattr(test, "censored_flag", None)),
+                   censored),
         verify.responses, target, spec.verify.tolerance)
-    defaults = {n: p.default for n, p in test.parameters().items()}
     pooled = pooled_fit([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
-                        {**defaults, **base, **point}, getattr(test, "censored_flag", None))
+                        {**defaults, **base, **point}, censored)
     reach = reach_summary(
         [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target,
-        censored=getattr(test, "censored_flag", None),
-        limits={n: (float(f.low), float(f.high)) for n, f in limits.items()},
+        censored=censored, limits=bounds,
         ascent_path=None if ascent is None else ascent.path)
     artifacts: list[str] = []
     if hasattr(test, "report_artifacts"):
@@ -124,9 +134,11 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
         "pooled_fit": None if pooled is None else pooled.to_dict(),
         "reach": reach,
         "solution": surface.solution.to_dict(),
+        "solve": {"source": "surface" if fallback is None else "pooled first-order model",
+                  "pooled": None if fallback is None else fallback.to_dict()},
         "surface_ranges": {n: list(r) for n, r in ranges.items()},
         "surface_model": surface.model_note,
-        "surface_fit": {"model_p": float(surface.reduced.anova.loc["Model", "p"]),
+        "surface_fit": {"model_p": surface_p,
                         "alpha": spec.surface.alpha,
                         "r2": surface.reduced.r2, "r2_adj": surface.reduced.r2_adj,
                         "r2_pred": surface.reduced.r2_pred,

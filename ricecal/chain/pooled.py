@@ -50,23 +50,38 @@ def varied_factors(data: pd.DataFrame, parameters: Sequence[str]) -> list[str]:
     return out
 
 
-def pooled_fit(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
-               at: Mapping[str, float], censored: str | None = None) -> PooledFit | None:
-    """Fit ``response`` = b0 + sum b_i x_i over every measured run; predict it at ``at``
-    (values of every varied factor). None when the runs are too few (factors + 3)."""
+def fit_first_order(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
+                    censored: str | None = None) -> tuple[object, list[str], pd.DataFrame] | None:
+    """The statsmodels OLS fit of ``response`` = b0 + sum b_i x_i over every measured run, its
+    factors and the runs it used. None when the runs are too few (factors + 3)."""
     data = measured_runs(ledgers, response, censored)
     factors = varied_factors(data, parameters)
     if not factors or len(data) < len(factors) + 3:
         return None
     x = sm.add_constant(data[factors].astype(float), has_constant="add")
-    fit = sm.OLS(data[response].astype(float), x).fit()
+    return sm.OLS(data[response].astype(float), x).fit(), factors, data
+
+
+def summarise(fit, factors: list[str], runs: int, at: Mapping[str, float]) -> PooledFit:
+    """``fit`` as a :class:`PooledFit` with its prediction at ``at`` (every factor's value)."""
     point = np.array([[1.0, *(float(at[n]) for n in factors)]])
     frame = fit.get_prediction(point).summary_frame(alpha=0.05)
     names = ["Intercept", *factors]
     return PooledFit(
-        factors, len(data), float(fit.rsquared), float(fit.f_pvalue),
+        factors, runs, float(fit.rsquared), float(fit.f_pvalue),
         float(np.sqrt(fit.scale)),
         dict(zip(names, map(float, fit.params), strict=True)),
         dict(zip(names, map(float, fit.pvalues), strict=True)),
         float(frame["mean"].iloc[0]),
         (float(frame["mean_ci_lower"].iloc[0]), float(frame["mean_ci_upper"].iloc[0])))
+
+
+def pooled_fit(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
+               at: Mapping[str, float], censored: str | None = None) -> PooledFit | None:
+    """Fit ``response`` = b0 + sum b_i x_i over every measured run; predict it at ``at``
+    (values of every varied factor). None when the runs are too few (factors + 3)."""
+    fitted = fit_first_order(ledgers, parameters, response, censored)
+    if fitted is None:
+        return None
+    fit, factors, data = fitted
+    return summarise(fit, factors, len(data), at)

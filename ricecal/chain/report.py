@@ -66,6 +66,32 @@ def _pooled_lines(record: dict, response: str) -> list[str]:
     ]
 
 
+def _solve_lines(record: dict) -> list[str]:
+    """Where the calibrated point comes from: the surface's solution or the pooled model's."""
+    lines = [f"Solve (surface): {record['solution']['message']}", ""]
+    solved = (record.get("solve") or {}).get("pooled")
+    if not solved:
+        return lines
+    fit = solved["fit"]
+    low, high = fit["ci95"]
+
+    def where(values: dict) -> str:
+        return ", ".join(f"{n} {v:.4g}" for n, v in values.items())
+
+    bounds = ", ".join(f"{n} {lo:.4g}–{hi:.4g}" for n, (lo, hi) in solved["bounds"].items())
+    reach = ("" if solved["reached"] else " The target lies beyond what the model predicts "
+             "inside those ranges: this is the closest point.")
+    return lines + [
+        f"Solve (used): the surface is not significant, so the calibrated point solves the "
+        f"first-order model over the {fit['runs']} runs before verification (R² "
+        f"{fit['r2']:.3g}, p {fit['model_p']:.3g}) by the least change from the surface's "
+        f"solution, inside the range the runs covered ({bounds}): {where(solved['start'])} → "
+        f"{where(solved['point'])}, predicted {fit['prediction']:.4g} (95 % interval "
+        f"{low:.4g}–{high:.4g}).{reach}",
+        "",
+    ]
+
+
 def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path:
     """Write ``report.md`` beside ``calibration.json``."""
     response = record["response"]
@@ -93,9 +119,8 @@ def write_report(case_dir: Path, spec: ChainSpec, record: dict, surface) -> Path
         f"{100 * verification['rel_error']:.2f} % — {ok} the {100 * verification['tolerance']:.0f}"
         f" % tolerance.",
         "",
-        f"Solve: {record['solution']['message']}",
-        "",
     ]
+    lines += _solve_lines(record)
     fit = record.get("surface_fit") or {}
     if "model_p" in fit:
         verdict = ("significant" if fit["model_p"] <= fit["alpha"] else

@@ -57,6 +57,10 @@ class SurfaceStage(_Model):
     reduce: Literal["hierarchical", "backward", "none"] = "hierarchical"
     pick: Literal["center", "reference", "desirability"] = "center"
     reference: dict[Name, Number] | None = None
+    # "pooled": when the reduced surface is not significant at alpha, solve the first-order
+    # model over every run so far instead (ricecal.chain.pooled_solve); "none": keep the
+    # surface's solution
+    fallback: Literal["none", "pooled"] = "none"
 
     @model_validator(mode="after")
     def _rsm(self) -> SurfaceStage:
