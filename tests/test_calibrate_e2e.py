@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from scipy import stats
 
 from tests.conftest import ROOT
 
@@ -32,13 +33,47 @@ def _check_record(record: dict, out: Path, response: str, target_key: str, targe
     assert record["runs"] == len(record["run_dirs"])
     unmeasured = {d["run_dir"] for d in record["dropped_runs"]}
     assert all((Path(d) / "failure.json").is_file() for d in unmeasured)
-    for name, value in record["calibrated"].items():
-        lo, hi = record["surface_ranges"][name]
-        alpha = 2 ** (len(record["surface_ranges"]) / 4) if record["screen"] else 1.0
-        centre, half = (lo + hi) / 2, (hi - lo) / 2
-        assert centre - alpha * half - 1e-12 <= value <= centre + alpha * half + 1e-12
+    solved = (record.get("solve") or {}).get("pooled")
+    if solved:  # the point solves the all-runs model inside the range the runs covered
+        _check_pooled_solve(record, solved, response, target)
+    else:  # the point lies inside the surface design's region
+        for name, value in record["calibrated"].items():
+            lo, hi = record["surface_ranges"][name]
+            alpha = 2 ** (len(record["surface_ranges"]) / 4) if record["screen"] else 1.0
+            centre, half = (lo + hi) / 2, (hi - lo) / 2
+            assert centre - alpha * half - 1e-12 <= value <= centre + alpha * half + 1e-12
     assert (out / "report.md").is_file()
     assert (out / "surface" / "anova.txt").read_text().count("Source") == 2
+
+
+def _check_pooled_solve(record: dict, solved: dict, response: str, target: float) -> None:
+    """The pooled solve, recomputed by numpy from the run folders before the verification."""
+    verify_dirs = set(record["verification"]["run_dirs"])
+    before = _measured_from_folders([d for d in record["run_dirs"] if d not in verify_dirs],
+                                    response)
+    factors = solved["fit"]["factors"]
+    x = np.array([[1.0, *(float(p[f]) for f in factors)] for p, _ in before])
+    y = np.array([v for _, v in before])
+    beta = np.linalg.lstsq(x, y, rcond=None)[0]
+    at = json.loads((Path(record["verification"]["run_dirs"][0]) / "params.json").read_text())
+    x0 = np.array([1.0, *(float(at["params"][f]) for f in factors)])
+    if solved["reached"]:
+        assert x0 @ beta == pytest.approx(target, abs=1e-6)
+    for name, (lo, hi) in solved["bounds"].items():
+        covered = [float(p[name]) for p, _ in before]
+        assert min(covered) - 1e-12 <= lo <= record["calibrated"][name] <= hi
+        assert hi <= max(covered) + 1e-12
+        assert float(at["params"][name]) == pytest.approx(record["calibrated"][name])
+
+
+def _first_order_p(runs: list[tuple[dict, float]], factors: list[str]) -> float:
+    """The overall F-test p of y = b0 + sum b_i x_i by numpy and the F distribution."""
+    x = np.array([[1.0, *(float(p[f]) for f in factors)] for p, _ in runs])
+    y = np.array([v for _, v in runs])
+    residual = y - x @ np.linalg.lstsq(x, y, rcond=None)[0]
+    r2 = 1 - residual @ residual / np.sum((y - y.mean()) ** 2)
+    k, n = len(factors), len(y)
+    return float(stats.f.sf((r2 / k) / ((1 - r2) / (n - k - 1)), k, n - k - 1))
 
 
 def _measured_from_folders(run_dirs: list[str], response: str) -> list[tuple[dict, float]]:
@@ -99,6 +134,16 @@ def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     report = (out / "report.md").read_text()
     assert "Surface fit (reduced model)" in report
     assert "All runs, one model" in report
+    # a surface that is not significant hands the solve to the all-runs model when that one is
+    # significant: its F-test recomputed by numpy over the runs before the verification
+    alpha = spec["surface"]["alpha"]
+    if record["surface_fit"]["model_p"] > alpha:
+        verify_dirs = set(record["verification"]["run_dirs"])
+        before = _measured_from_folders([d for d in record["run_dirs"] if d not in verify_dirs],
+                                        "angle_deg")
+        p_before = _first_order_p(before, sorted(spec["screen"]["factors"]))
+        assert (record["solve"]["pooled"] is not None) == (p_before <= alpha)
+        assert ("Solve (used)" in report) == (p_before <= alpha)
     assert "Reach:" in report or "out of reach" in report or "Reach not shown" in report
     # the reach verdict matches the groups' own bounds: a set "clearly above" the target has
     # its mean above it at least
