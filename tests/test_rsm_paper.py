@@ -27,7 +27,9 @@ def printed(value: float, text: str) -> bool:
     decimals = len(mant.split(".")[1]) if "." in mant else 0
     exp = int(text.lower().split("e")[1]) if "e" in text.lower() else 0
     half = 0.5 * 10.0 ** (exp - decimals)
-    return abs(value - float(text)) <= half * (1 + 1e-9)
+    # 1e-6 of the half unit: a value on a rounding tie (Table 8's X3:X5 is 2.4025e-06 exactly)
+    # lands a few ulps either side of it, by library version
+    return abs(value - float(text)) <= half * (1 + 1e-6)
 
 
 @pytest.fixture(scope="module")
