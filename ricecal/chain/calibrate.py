@@ -9,7 +9,7 @@ import pandas as pd
 
 from ricecal.atomic import write_json_atomic
 from ricecal.chain.pooled import pooled_fit
-from ricecal.chain.pooled_solve import solve_pooled
+from ricecal.chain.pooled_solve import PooledSolution, solve_pooled
 from ricecal.chain.reach import reach_summary
 from ricecal.chain.report import write_report
 from ricecal.chain.scatter import pooled_sd, verification_scatter
@@ -71,6 +71,15 @@ def case_target(case: CaseSpec, spec_dir: Path) -> tuple[float, str]:
     return float(values.mean()), case.target_source or source
 
 
+def _pooled_fallback(ctx: StageContext, spec: ChainSpec, test: PhysicalTest,
+                     point: dict[str, float], others: dict,
+                     bounds: dict[str, tuple[float, float]]) -> PooledSolution | None:
+    """The all-runs first-order model's solution, for a surface that is not significant."""
+    return solve_pooled([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
+                        ctx.target, point, others, bounds, alpha=spec.surface.alpha,
+                        censored=getattr(test, "censored_flag", None))
+
+
 def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTest,
                    case_dir: Path, target: float, target_source: str, *, quick: bool,
                    workers: int | None, scheduler: str | None, progress: bool) -> dict:
@@ -96,9 +105,7 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     surface_p = float(surface.reduced.anova.loc["Model", "p"])
     fallback = None
     if refine is None and spec.surface.fallback == "pooled" and not surface_p <= spec.surface.alpha:
-        fallback = solve_pooled(
-            [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target, point,
-            {**defaults, **base}, bounds, alpha=spec.surface.alpha, censored=censored)
+        fallback = _pooled_fallback(ctx, spec, test, point, {**defaults, **base}, bounds)
         if fallback is not None:
             point = {**point, **fallback.point}
     verify = run_verify(ctx, spec.verify.count(quick), point)
