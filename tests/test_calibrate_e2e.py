@@ -48,9 +48,7 @@ def _check_record(record: dict, out: Path, response: str, target_key: str, targe
 
 def _check_pooled_solve(record: dict, solved: dict, response: str, target: float) -> None:
     """The pooled solve, recomputed by numpy from the run folders before the verification."""
-    verify_dirs = set(record["verification"]["run_dirs"])
-    before = _measured_from_folders([d for d in record["run_dirs"] if d not in verify_dirs],
-                                    response)
+    before = _measured_before_verification(record, response)
     factors = solved["fit"]["factors"]
     x = np.array([[1.0, *(float(p[f]) for f in factors)] for p, _ in before])
     y = np.array([v for _, v in before])
@@ -64,6 +62,13 @@ def _check_pooled_solve(record: dict, solved: dict, response: str, target: float
         assert min(covered) - 1e-12 <= lo <= record["calibrated"][name] <= hi
         assert hi <= max(covered) + 1e-12
         assert float(at["params"][name]) == pytest.approx(record["calibrated"][name])
+
+
+def _measured_before_verification(record: dict, response: str) -> list[tuple[dict, float]]:
+    """:func:`_measured_from_folders` of the chain's runs other than its verification runs."""
+    verify_dirs = set(record["verification"]["run_dirs"])
+    return _measured_from_folders([d for d in record["run_dirs"] if d not in verify_dirs],
+                                  response)
 
 
 def _first_order_p(runs: list[tuple[dict, float]], factors: list[str]) -> float:
@@ -138,9 +143,7 @@ def test_friction_chain_quick(tmp_path: Path, cli) -> None:
     # significant: its F-test recomputed by numpy over the runs before the verification
     alpha = spec["surface"]["alpha"]
     if record["surface_fit"]["model_p"] > alpha:
-        verify_dirs = set(record["verification"]["run_dirs"])
-        before = _measured_from_folders([d for d in record["run_dirs"] if d not in verify_dirs],
-                                        "angle_deg")
+        before = _measured_before_verification(record, "angle_deg")
         p_before = _first_order_p(before, sorted(spec["screen"]["factors"]))
         assert (record["solve"]["pooled"] is not None) == (p_before <= alpha)
         assert ("Solve (used)" in report) == (p_before <= alpha)

@@ -9,7 +9,7 @@ import pandas as pd
 
 from ricecal.atomic import write_json_atomic
 from ricecal.chain.pooled import pooled_fit
-from ricecal.chain.pooled_solve import PooledSolution, solve_pooled
+from ricecal.chain.pooled_solve import solve_pooled
 from ricecal.chain.reach import reach_summary
 from ricecal.chain.report import write_report
 from ricecal.chain.scatter import pooled_sd, verification_scatter
@@ -71,15 +71,6 @@ def case_target(case: CaseSpec, spec_dir: Path) -> tuple[float, str]:
     return float(values.mean()), case.target_source or source
 
 
-def _pooled_fallback(ctx: StageContext, spec: ChainSpec, test: PhysicalTest,
-                     point: dict[str, float], others: dict,
-                     bounds: dict[str, tuple[float, float]]) -> PooledSolution | None:
-    """The all-runs first-order model's solution, for a surface that is not significant."""
-    return solve_pooled([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
-                        ctx.target, point, others, bounds, alpha=spec.surface.alpha,
-                        censored=getattr(test, "censored_flag", None))
-
-
 def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTest,
                    case_dir: Path, target: float, target_source: str, *, quick: bool,
                    workers: int | None, scheduler: str | None, progress: bool) -> dict:
@@ -99,25 +90,27 @@ def calibrate_case(spec: ChainSpec, name: str, case: CaseSpec, test: PhysicalTes
     refine = run_refine(ctx, spec.refine, surface) if spec.refine else None
     if refine is not None:
         point = refine.point
+    names = list(test.parameters())
     defaults = {n: p.default for n, p in test.parameters().items()}
     censored = getattr(test, "censored_flag", None)
     bounds = {n: (float(f.low), float(f.high)) for n, f in limits.items()}
     surface_p = float(surface.reduced.anova.loc["Model", "p"])
     fallback = None
     if refine is None and spec.surface.fallback == "pooled" and not surface_p <= spec.surface.alpha:
-        fallback = _pooled_fallback(ctx, spec, test, point, {**defaults, **base}, bounds)
+        fallback = solve_pooled(ctx.ledgers(), names, spec.response, target, point,
+                                {**defaults, **base}, bounds, alpha=spec.surface.alpha,
+                                censored=censored)
         if fallback is not None:
             point = {**point, **fallback.point}
     verify = run_verify(ctx, spec.verify.count(quick), point)
     rel_error = abs(verify.mean - target) / abs(target)
     scatter = verification_scatter(
-        *pooled_sd([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
-                   censored),
+        *pooled_sd(ctx.ledgers(), names, spec.response, censored),
         verify.responses, target, spec.verify.tolerance)
-    pooled = pooled_fit([r.ledger for r in ctx.runs], list(test.parameters()), spec.response,
-                        {**defaults, **base, **point}, censored)
+    pooled = pooled_fit(ctx.ledgers(), names, spec.response, {**defaults, **base, **point},
+                        censored)
     reach = reach_summary(
-        [r.ledger for r in ctx.runs], list(test.parameters()), spec.response, target,
+        ctx.ledgers(), names, spec.response, target,
         censored=censored, limits=bounds,
         ascent_path=None if ascent is None else ascent.path)
     artifacts: list[str] = []

@@ -84,14 +84,12 @@ def solve_pooled(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], res
         if name in limits:
             low, high = max(low, limits[name][0]), min(high, limits[name][1])
         bounds[name] = (low, high)
-    at = {**others, **start}
-    prediction = summarise(fit, factors, len(data), at).prediction
-    b = np.array([fit.params[n] for n in names])
-    x0 = np.array([float(start[n]) for n in names])
     low = np.array([bounds[n][0] for n in names])
     high = np.array([bounds[n][1] for n in names])
-    x0_clipped = np.clip(x0, low, high)
-    gap = target - prediction - float(b @ (x0_clipped - x0))
+    x0 = np.clip([float(start[n]) for n in names], low, high)
+    at = {**others, **start, **dict(zip(names, x0.tolist(), strict=True))}
+    b = np.array([fit.params[n] for n in names])
+    gap = target - float(fit.predict(np.array([[1.0, *(float(at[n]) for n in factors)]]))[0])
     x, reached = least_change(b, x0, low, high, gap)
     point = {n: float(v) for n, v in zip(names, x, strict=True)}
     return PooledSolution(point, {n: float(start[n]) for n in names}, bounds, reached,

@@ -53,6 +53,10 @@ class StageContext:
     runs: list[CampaignResult] = field(default_factory=list)
     dropped: list[dict] = field(default_factory=list)
 
+    def ledgers(self) -> list[pd.DataFrame]:
+        """The ledger of every stage run so far, in order."""
+        return [r.ledger for r in self.runs]
+
     def execute(self, stage: str, points: pd.DataFrame, factors: list[str], replicates: int = 1,
                 fixed: Mapping[str, Value] | None = None,
                 max_unmeasured: float = MAX_UNMEASURED) -> pd.DataFrame:
