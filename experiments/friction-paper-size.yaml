@@ -2,82 +2,10 @@
 # piles scatter less (SD 4.0 deg against ~6 at 600 seeds, docs/stacking.md round R), but the
 # chain takes about 50 minutes on 2 cores, over the default's 45-minute limit.
 # Run: .venv/bin/ricecal calibrate experiments/friction-paper-size.yaml
+extends: friction.yaml
 name: friction_paper_size
-test: stacking
-response: angle_deg
-target_key: target_angle_deg
-target: 41.41
-target_source: "measured: mean of 3 stacking tests (paper)"
 output: results/friction-paper-size
-# Model defaults (ricecal/physical/stacking.py; the study in docs/stacking.md): 600 seeds,
-# G = 2.16e6 Pa (Table 1 / 50, for a 4.5x longer time step), Table 1 contact values, baffle
-# lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s. This chain uses EDEM's
-# rolling-friction lever (contact point to centre of mass, docs/stacking.md round N), so
-# that rr_* are the paper's EDEM coefficients and compare with its 0.062. The floor is the
-# box's own plexiglass bottom (the paper's topless plexiglass cube; Table 1 lists no other
-# geometry material), so it takes the seed-wall values (round P). The seed is one row of
-# 9 stations: the two-row seed (the exact 2.5 x 2.0 mm section) costs 2.2x as much per run
-# (a 55-minute chain) and no difference in the angle between the two has shown beyond the
-# run-to-run scatter (round P).
 fixed:
   n_seeds: 1000         # the paper's count; the box is sized to it
-  seed_rows: 1
-  seed_spheres: 9        # 9 stations: 0.25 mm waists, ~35 % cheaper than 11 (round N)
-  rolling_lever: body
-  floor_material: wall
-quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (docs/stacking.md)
-  n_seeds: 150
-  seed_spheres: 7
-  seed_rows: 1
-  box_depth_seeds: 2.0   # a randomly rotated seed needs the room (docs/stacking.md round J)
-  insertion_rate: 750.0  # at 1500/s the small face skips long seeds (mix off by 0.27)
-  min_collapse_time: 0.15
-  collapse_max_time: 0.6
-  stop_vmax: 0.02        # of the pile; 0.05 (0.1 before the stop watched the pile only) left piles moving
-run: {timeout_s: 1800, retries: 1}
-# Plackett-Burman screen of the six Table 1 contact parameters (seed-plexiglass covers the
-# walls and the floor). Seed-seed static and rolling friction span the paper's Table 1 ranges
-# (0.42-0.70, 0.04-0.10, EDEM coefficients); the others span plausible values around
-# Table 1. Cohesion (the surface moisture of sprouted seeds) is left out: with the EDEM
-# lever friction alone reaches the high 30s, and cohesion strong enough to matter makes a
-# 600-seed pile bimodal (a collapsed slope or a standing block, SD 7-10 deg per run;
-# docs/stacking.md round L).
-screen:
-  factors:
-    mu_seed_seed: {low: 0.42, high: 0.70}
-    rr_seed_seed: {low: 0.04, high: 0.10}
-    e_seed_seed: {low: 0.30, high: 0.60}
-    mu_seed_wall: {low: 0.20, high: 0.50}
-    rr_seed_wall: {low: 0.05, high: 0.22}
-    e_seed_wall: {low: 0.30, high: 0.70}
-  design: {type: pb, runs: 12, seed: 11}
-  alpha: 0.10
-  max_factors: 2
-# Steepest ascent toward 41.41 deg on the kept factors, inside physical limits.
-ascent:
-  steps: 3
-  limits:
-    mu_seed_seed: {low: 0.10, high: 0.80}
-    rr_seed_seed: {low: 0.0, high: 0.20}
-    mu_seed_wall: {low: 0.10, high: 0.80}
-    rr_seed_wall: {low: 0.0, high: 0.30}
-    e_seed_seed: {low: 0.10, high: 0.90}
-    e_seed_wall: {low: 0.10, high: 0.90}
-# Rotatable CCD around the best ascent step, 3 replicated centre points (independent seeds).
-surface:
-  design: {type: ccd, center: 3, alpha: rotatable, seed: 3}
-  model: quadratic
-  alpha: 0.05
-  reduce: hierarchical
-  pick: center
-  fallback: pooled   # surface not significant: solve the first-order model of all runs (round S)
-# No refinement with real runs here: one run scatters by 1-3 deg (SD) near the target, so
-# secant steps on single runs (or pairs) chase noise (docs/stacking.md). The runs go to
-# verification.
 verify:
   replicates: 6    # 1000-seed piles scatter by ~4 deg (SD, round R): 6 give ~1.6 deg of standard error
-  quick_replicates: 6   # keeps --quick inside 5 minutes
-  tolerance: 0.02
-paper:
-  mu_seed_seed: 0.644
-  rr_seed_seed: 0.062

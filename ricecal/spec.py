@@ -247,6 +247,29 @@ def read_yaml(path: str | Path) -> object:
         raise RicecalError(f"{path}: malformed YAML{where}: {problem}") from None
 
 
+def _merged(base: object, override: object) -> object:
+    """``override`` laid over ``base``: mappings merge key by key, anything else replaces."""
+    if isinstance(base, dict) and isinstance(override, dict):
+        return {**base, **{k: _merged(base.get(k), v) for k, v in override.items()}}
+    return override
+
+
+def read_spec_yaml(path: str | Path, _seen: tuple[Path, ...] = ()) -> object:
+    """:func:`read_yaml`, where a top-level ``extends: FILE`` (relative to this file) reads
+    FILE first and lays this file's keys over it (mappings merged, lists replaced)."""
+    path = Path(path)
+    data = read_yaml(path)
+    if not isinstance(data, dict) or "extends" not in data:
+        return data
+    parent = data.pop("extends")
+    if not isinstance(parent, str) or not parent:
+        raise RicecalError(f"{path}: extends: must be the name of a spec file")
+    parent_path = (path.parent / parent).resolve()
+    if parent_path in _seen or parent_path == path.resolve():
+        raise RicecalError(f"{path}: extends: {parent} extends itself")
+    return _merged(read_spec_yaml(parent_path, (*_seen, path.resolve())), data)
+
+
 def load_spec(path: str | Path) -> CampaignSpec:
     """Read and validate a campaign spec YAML file."""
-    return parse_spec(read_yaml(path), str(path))
+    return parse_spec(read_spec_yaml(path), str(path))

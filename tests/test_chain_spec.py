@@ -11,7 +11,7 @@ import pytest
 from ricecal.chain.spec import AscentStage, SurfaceStage, VerifyStage, load_chain
 from ricecal.chain.stages import AscentResult, ScreenResult, surface_ranges
 from ricecal.errors import RicecalError
-from ricecal.spec import FactorSpec
+from ricecal.spec import FactorSpec, read_spec_yaml
 
 MINIMAL = """name: c
 test: stacking
@@ -120,3 +120,24 @@ def test_paper_size_chain_is_the_default_chain_at_1000_seeds() -> None:
     assert paper["verify"]["replicates"] == 6
     changed = {k for k in default if default[k] != paper[k]}
     assert changed == {"name", "output", "fixed", "verify"}
+
+
+def test_extends_merges_mappings_and_replaces_the_rest(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(
+        "name: base\ntest: stacking\nfixed: {n_seeds: 600, seed_rows: 1}\nlist: [1, 2]\n")
+    (tmp_path / "child.yaml").write_text(
+        "extends: base.yaml\nname: child\nfixed: {n_seeds: 1000}\nlist: [3]\n")
+    assert read_spec_yaml(tmp_path / "child.yaml") == {
+        "name": "child", "test": "stacking", "fixed": {"n_seeds": 1000, "seed_rows": 1},
+        "list": [3]}
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("extends: missing.yaml\n", "missing.yaml: spec file not found"),
+    ("extends: 3\n", "extends: must be the name of a spec file"),
+    ("extends: loop.yaml\n", "extends itself"),
+])
+def test_bad_extends_is_one_line_naming_it(tmp_path: Path, text: str, message: str) -> None:
+    (tmp_path / "loop.yaml").write_text(text)
+    with pytest.raises(RicecalError, match=message):
+        load_chain(tmp_path / "loop.yaml")

@@ -16,7 +16,7 @@ from ricecal.spec import (
     Value,
     _Model,
     parse_model,
-    read_yaml,
+    read_spec_yaml,
 )
 
 
@@ -167,4 +167,4 @@ class ChainSpec(_Model):
 
 def load_chain(path: str | Path) -> ChainSpec:
     """Read and validate a chain spec YAML file."""
-    return parse_model(ChainSpec, read_yaml(path), str(path))
+    return parse_model(ChainSpec, read_spec_yaml(path), str(path))
