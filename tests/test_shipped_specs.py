@@ -1,0 +1,50 @@
+"""Every spec shipped in experiments/ loads, and every value it sends to a deck is valid."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ricecal.chain.spec import load_chain
+from ricecal.physical import make_named_test, make_test
+from ricecal.plan import build_table, check_table, plan_runs
+from ricecal.spec import load_spec, read_spec_yaml
+
+EXP = Path(__file__).resolve().parents[1] / "experiments"
+SPECS = sorted(EXP.glob("*.yaml"))
+
+
+def _is_campaign(path: Path) -> bool:
+    return "design" in read_spec_yaml(path)
+
+
+@pytest.mark.parametrize("path", [p for p in SPECS if _is_campaign(p)], ids=lambda p: p.name)
+def test_campaign_spec_plans_valid_runs(path: Path) -> None:
+    spec = load_spec(path)
+    table = plan_runs(spec, make_test(spec, path.parent))
+    assert len(table) >= spec.replicates
+
+
+@pytest.mark.parametrize("path", [p for p in SPECS if not _is_campaign(p)], ids=lambda p: p.name)
+def test_chain_spec_fixed_and_quick_values_are_valid(path: Path) -> None:
+    chain = load_chain(path)
+    test = make_named_test(chain.test)
+    for values in (chain.fixed, {**chain.fixed, **chain.quick}):
+        table = build_table(test, values, pd.DataFrame([{}]), [])
+        check_table(table, test.parameters(), {n: "fixed" for n in values},
+                    getattr(test, "unused", None))
+
+
+def test_stiff_chain_is_the_default_chain_at_table1_over_10() -> None:
+    """experiments/friction-stiff.yaml changes the shear moduli (not for --quick), the
+    verification count, the name and the output folder, nothing else."""
+    default = load_chain(EXP / "friction.yaml").model_dump()
+    stiff = load_chain(EXP / "friction-stiff.yaml").model_dump()
+    assert stiff["fixed"] == {**default["fixed"], "seed_shear_modulus": 1.08e8 / 10,
+                              "wall_shear_modulus": 2.35e8 / 10}
+    assert stiff["quick"] == {**default["quick"], "seed_shear_modulus": 2.16e6,
+                              "wall_shear_modulus": 4.7e6}
+    changed = {k for k in default if default[k] != stiff[k]}
+    assert changed == {"name", "output", "fixed", "quick", "verify"}
