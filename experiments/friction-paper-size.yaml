@@ -1,6 +1,7 @@
 # The friction chain at the paper's 1000 seeds (experiments/friction.yaml otherwise). Larger
 # piles scatter less (SD 4.0 deg against ~6 at 600 seeds, docs/stacking.md round R), but the
-# chain takes about 50 minutes on 2 cores, over the default's 45-minute limit.
+# chain took 67 minutes on 2 cores (27 runs, round T), over the default's 45-minute limit,
+# and verified at 35.0 deg.
 # Run: .venv/bin/ricecal calibrate experiments/friction-paper-size.yaml
 extends: friction.yaml
 name: friction_paper_size
