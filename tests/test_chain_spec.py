@@ -110,18 +110,6 @@ def test_quick_verification_count() -> None:
     assert VerifyStage(replicates=10).count(quick=True) == 10
 
 
-def test_paper_size_chain_is_the_default_chain_at_1000_seeds() -> None:
-    """experiments/friction-paper-size.yaml changes only the seed count, its verification
-    count, its name and its output folder."""
-    root = Path(__file__).resolve().parents[1] / "experiments"
-    default = load_chain(root / "friction.yaml").model_dump()
-    paper = load_chain(root / "friction-paper-size.yaml").model_dump()
-    assert paper["fixed"] == {**default["fixed"], "n_seeds": 1000}
-    assert paper["verify"]["replicates"] == 6
-    changed = {k for k in default if default[k] != paper[k]}
-    assert changed == {"name", "output", "fixed", "verify"}
-
-
 def test_extends_merges_mappings_and_replaces_the_rest(tmp_path: Path) -> None:
     (tmp_path / "base.yaml").write_text(
         "name: base\ntest: stacking\nfixed: {n_seeds: 600, seed_rows: 1}\nlist: [1, 2]\n")

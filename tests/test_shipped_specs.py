@@ -37,14 +37,28 @@ def test_chain_spec_fixed_and_quick_values_are_valid(path: Path) -> None:
                     getattr(test, "unused", None))
 
 
+def _derived(name: str) -> tuple[dict, dict, set[str]]:
+    """friction.yaml and a spec extending it, dumped, and the top-level keys that differ."""
+    default = load_chain(EXP / "friction.yaml").model_dump()
+    derived = load_chain(EXP / name).model_dump()
+    return default, derived, {k for k in default if default[k] != derived[k]}
+
+
+def test_paper_size_chain_is_the_default_chain_at_1000_seeds() -> None:
+    """experiments/friction-paper-size.yaml changes only the seed count, its verification
+    count, its name and its output folder."""
+    default, paper, changed = _derived("friction-paper-size.yaml")
+    assert paper["fixed"] == {**default["fixed"], "n_seeds": 1000}
+    assert paper["verify"]["replicates"] == 6
+    assert changed == {"name", "output", "fixed", "verify"}
+
+
 def test_stiff_chain_is_the_default_chain_at_table1_over_10() -> None:
     """experiments/friction-stiff.yaml changes the shear moduli (not for --quick), the
     verification count, the name and the output folder, nothing else."""
-    default = load_chain(EXP / "friction.yaml").model_dump()
-    stiff = load_chain(EXP / "friction-stiff.yaml").model_dump()
+    default, stiff, changed = _derived("friction-stiff.yaml")
     assert stiff["fixed"] == {**default["fixed"], "seed_shear_modulus": 1.08e8 / 10,
                               "wall_shear_modulus": 2.35e8 / 10}
     assert stiff["quick"] == {**default["quick"], "seed_shear_modulus": 2.16e6,
                               "wall_shear_modulus": 4.7e6}
-    changed = {k for k in default if default[k] != stiff[k]}
     assert changed == {"name", "output", "fixed", "quick", "verify"}
