@@ -19,6 +19,20 @@ def run_cli(*args: str, cwd: Path | None = None,
     return subprocess.run(command, capture_output=True, text=True, cwd=cwd, timeout=timeout)
 
 
+def run_stacking(params: dict, run_dir: Path, timeout: float = 300) -> None:
+    """Prepare the stacking deck for ``params`` (every deck parameter's value) in
+    ``run_dir`` and run it with the real LIGGGHTS; fail the test if LIGGGHTS fails."""
+    from ricecal.physical.stacking import PARAMETERS, StackingTest
+    from ricecal.render import render_deck
+
+    test = StackingTest()
+    test.prepare(params, run_dir)
+    (run_dir / "in.stacking").write_text(render_deck(test.template, params, PARAMETERS))
+    proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
+                          cwd=run_dir, capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+
+
 @pytest.fixture
 def cli():
     """The ``ricecal`` command line, returning the completed process."""

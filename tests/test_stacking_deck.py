@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import math
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -15,6 +14,7 @@ from ricecal.parse.dump import iter_frames, read_last_frame
 from ricecal.physical.stacking import PARAMETERS, StackingTest, plan
 from ricecal.render import render_deck
 from ricecal.seed import build_seed
+from tests.conftest import run_stacking
 
 SMALL = {
     "n_seeds": 60,
@@ -144,11 +144,7 @@ def test_a_bed_that_blows_up_is_run_again_at_half_the_time_step(tmp_path) -> Non
         run = tmp_path / f"retries{retries}"
         run.mkdir()
         values = params | {"unstable_retries": retries}
-        test.prepare(values, run)
-        (run / "in.stacking").write_text(render_deck(test.template, values, PARAMETERS))
-        proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
-                              cwd=run, capture_output=True, text=True, timeout=300)
-        assert proc.returncode == 0, proc.stdout[-2000:]
+        run_stacking(values, run)
         runs[retries] = run
     dt = 0.3 * plan(params).contact_time
     log = (runs[1] / "log.liggghts").read_text()
@@ -167,13 +163,8 @@ def test_a_bed_that_blows_up_is_run_again_at_half_the_time_step(tmp_path) -> Non
 @pytest.mark.liggghts
 @pytest.mark.skipif(shutil.which("liggghts") is None, reason="LIGGGHTS not installed")
 def test_small_stacking_run_settles_inside_the_box(tmp_path) -> None:
-    test = StackingTest()
     params = {k: p.default for k, p in PARAMETERS.items()} | SMALL | {"dump_interval": 0.01}
-    test.prepare(params, tmp_path)
-    (tmp_path / "in.stacking").write_text(render_deck(test.template, params, PARAMETERS))
-    proc = subprocess.run(["liggghts", "-in", "in.stacking", "-log", "log.liggghts"],
-                          cwd=tmp_path, capture_output=True, timeout=300)
-    assert proc.returncode == 0, proc.stdout[-2000:]
+    run_stacking(params, tmp_path)
     info = json.loads((tmp_path / "stacking_plan.json").read_text())
     box = info["box"]
     settled = read_last_frame(tmp_path / "settled.dump").atoms

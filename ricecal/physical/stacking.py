@@ -32,6 +32,7 @@ from ricecal.seed import (
 )
 from ricecal.seed.files import SeedMetrics, metrics, write_parts, write_sphere_table
 from ricecal.seed.lever import rolling_lever
+from ricecal.seed.sizes import MAX_SIZE_CV, SizeClass, scale_moment, size_classes
 from ricecal.seeds import prime_seed
 
 G = 9.81
@@ -46,6 +47,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("seed_length", 9.4e-3, 8.0e-3, 11.0e-3, doc="matrix length (m)"),
     _P("seed_width", 2.5e-3, 2.0e-3, 3.0e-3, doc="matrix width (m)"),
     _P("seed_thickness", 2.0e-3, 1.6e-3, 2.5e-3, doc="matrix thickness (m)"),
+    _P("seed_size_cv", 0.0, 0.0, MAX_SIZE_CV,
+       doc="coefficient of variation of a seed's size (shape kept), as three size classes "
+           "per state (ricecal.seed.sizes); 0: every seed of a state the same size"),
     _P("mix_broken_breast", 0.1, 0.0, 1.0, doc="number fraction, broken breast"),
     _P("mix_bud1", 0.3, 0.0, 1.0, doc="number fraction, bud 1 mm"),
     _P("mix_bud2", 0.4, 0.0, 1.0, doc="number fraction, bud 2 mm"),
@@ -149,6 +153,11 @@ class StackingPlan:
     youngs_seed: float
     youngs_wall: float
     rolling_factors: tuple[float, float] = (1.0, 1.0)  # LIGGGHTS per rr_*: seed-seed, -wall
+    size_classes: tuple[SizeClass, ...] = (SizeClass(1.0, 1.0),)
+
+    @property
+    def largest_scale(self) -> float:
+        return max(c.scale for c in self.size_classes)
 
 
 def _values(params: Mapping[str, Value]) -> dict[str, Value]:
@@ -189,8 +198,17 @@ def hertz_contact_time(m_eff: float, r_eff: float, e_eff: float, v: float) -> fl
 
 
 def plan(params: Mapping[str, Value]) -> StackingPlan:
-    """Seed models, box size, time step and KE threshold for ``params``."""
+    """Seed models, box size, time step and KE threshold for ``params``.
+
+    With a size spread (``seed_size_cv``) the masses, volumes and sphere counts are those of
+    the nominal seed of each state; the box holds the mean volume, the insertion clears the
+    largest class, and the time step follows the smallest (a Hertz contact time scales with
+    a geometrically similar body's size at a fixed impact speed).
+    """
     v = _values(params)
+    classes = size_classes(float(v["seed_size_cv"]))
+    s_min, s_max = min(c.scale for c in classes), max(c.scale for c in classes)
+    volume_factor = scale_moment(classes, 3)
     dims = SeedDimensions(float(v["seed_length"]), float(v["seed_width"]),
                           float(v["seed_thickness"]))
     mix = BatchMix({s: float(v[k]) for s, k in STATE_KEYS.items()})
@@ -200,10 +218,11 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
     measured = {s: metrics(m, rho, samples=200_000) for s, m in seeds.items()}
     vol = {s: m.volume for s, m in measured.items()}
     mass = {s: vol[s] * rho for s in seeds}
-    mean_vol = sum(vol[s] * counts[s] for s in counts) / sum(counts.values())
+    mean_vol = volume_factor * sum(vol[s] * counts[s] for s in counts) / sum(counts.values())
     box = size_box(int(v["n_seeds"]), mean_vol, dims.length, float(v["box_depth_seeds"]),
-                   float(v["fill_aspect"]), insertion_height=2.0 * dims.length,
-                   insertion_inset=_rotation_inset(measured.values(), v["insertion_orientation"]))
+                   float(v["fill_aspect"]), insertion_height=2.0 * s_max * dims.length,
+                   insertion_inset=s_max * _rotation_inset(measured.values(),
+                                                           v["insertion_orientation"]))
     e_s = youngs_modulus(float(v["seed_shear_modulus"]), float(v["seed_poisson"]))
     e_w = youngs_modulus(float(v["wall_shear_modulus"]), float(v["wall_poisson"]))
     nu_s, nu_w = float(v["seed_poisson"]), float(v["wall_poisson"])
@@ -214,13 +233,13 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
     v_imp = math.sqrt(float(v["insertion_velocity"]) ** 2 + 2 * G * box.wall_height)
     # overlapping spheres press in parallel: n springs = modulus x n for the contact time
     n_par = max(contact_multiplicity(m) for m in seeds.values())
-    t_c = min(hertz_contact_time(m_min / 2, r_max / 2, n_par * e_ss, v_imp),
-              hertz_contact_time(m_min, r_max, n_par * e_sw, v_imp))
-    total_mass = sum(mass[s] * counts[s] for s in counts)
+    t_c = s_min * min(hertz_contact_time(m_min / 2, r_max / 2, n_par * e_ss, v_imp),
+                      hertz_contact_time(m_min, r_max, n_par * e_sw, v_imp))
+    total_mass = volume_factor * sum(mass[s] * counts[s] for s in counts)
     ke_thr = 0.5 * total_mass * float(v["ke_vrms"]) ** 2
     return StackingPlan(box, float(v["dt_fraction"]) * t_c, t_c, mass, vol, n_par,
                         {s: m.n_spheres for s, m in seeds.items()}, counts, ke_thr, e_s, e_w,
-                        rolling_factors(seeds, counts, str(v["rolling_lever"])))
+                        rolling_factors(seeds, counts, str(v["rolling_lever"])), classes)
 
 
 def _steps(seconds: float, dt: float) -> int:
@@ -237,7 +256,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
     margin = 0.01
     check = _steps(float(v["check_interval"]), dt)
     n = int(v["n_seeds"])
-    extrude = 1.3 * float(v["seed_length"]) + 3.0e-3
+    extrude = 1.3 * p.largest_scale * float(v["seed_length"]) + 3.0e-3
     # insertion slab thickness = extrude length; one batch per slab traversal
     vel = max(float(v["insertion_velocity"]), 0.2)
     ins_every = _steps(extrude / vel, dt)
@@ -276,18 +295,25 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
 
 
 def seeds_text(params: Mapping[str, Value], p: StackingPlan) -> str:
-    """``seeds.in``: one multisphere template per state present and the number mix."""
+    """``seeds.in``: one multisphere template per state present and size class (the state's
+    sphere table at the class's ``scale``), and their number mix."""
     v = _values(params)
     lines = ["# written by ricecal.physical.stacking: templates and number-based mix"]
     ids = []
-    for i, state in enumerate(p.counts, start=1):
-        seed = prime_seed("stacking", "template", state, int(v["random_seed"]))
-        lines.append(
-            f"fix pts{i} all particletemplate/multisphere {seed} atom_type 1 density constant "
-            f"{float(v['seed_density']):.6g} nspheres {p.nspheres[state]} ntry 200000 "
-            f"spheres file seed_{state}.txt scale 1.0 type {i}"
-        )
-        ids.append(f"pts{i} {p.counts[state] / sum(p.counts.values()):.6f}")
+    total = sum(p.counts.values())
+    i = 0
+    for state in p.counts:
+        for k, size in enumerate(p.size_classes):
+            i += 1
+            key = (state,) if len(p.size_classes) == 1 else (state, "size", k)
+            seed = prime_seed("stacking", "template", *key, int(v["random_seed"]))
+            scale = "1.0" if size.scale == 1.0 else f"{size.scale:.9g}"
+            lines.append(
+                f"fix pts{i} all particletemplate/multisphere {seed} atom_type 1 density "
+                f"constant {float(v['seed_density']):.6g} nspheres {p.nspheres[state]} "
+                f"ntry 200000 spheres file seed_{state}.txt scale {scale} type {i}"
+            )
+            ids.append(f"pts{i} {p.counts[state] / total * size.fraction:.6f}")
     seed = prime_seed("stacking", "distribution", int(v["random_seed"]))
     lines.append(f"fix pdd all particledistribution/discrete/numberbased {seed} {len(ids)} "
                  + " ".join(ids))
@@ -334,6 +360,11 @@ class StackingTest:
             "counts": p.counts, "nspheres": p.nspheres, "seed_mass": p.seed_mass,
             "ke_threshold": p.ke_threshold, "rolling_factors": list(p.rolling_factors),
         }
+        if len(p.size_classes) > 1:  # without a spread the inputs stay as before (cached runs)
+            info["size_classes"] = [[c.scale, c.fraction] for c in p.size_classes]
+            info["max_radius"] = {s: float(build_seed(s, int(v["seed_spheres"]),
+                                                      int(v["seed_rows"]), dims).radii.max())
+                                  for s in p.counts}
         (run_dir / "stacking_plan.json").write_text(json.dumps(info, indent=1) + "\n")
 
     def responses(self, run_dir: Path) -> dict[str, float]:
@@ -386,12 +417,27 @@ def annotate_pile(run_dir: Path, out_png: Path) -> Path:
     return annotate(view.image, measure_image(view.image, source=str(run_dir)), out_png)
 
 
+def size_class_fractions(atoms, info: Mapping) -> list[float]:
+    """Fraction of the bodies in each size class of ``info`` (``stacking_plan.json``), each
+    body told apart by its largest sphere against its state's nominal largest sphere (the
+    state from its sphere count)."""
+    nominal = {k: info["max_radius"][s] for s, k in info["nspheres"].items()}
+    bodies = atoms.groupby("mol")
+    ratio = (bodies["radius"].max() / bodies.size().map(nominal)).to_numpy(float)
+    scales = np.array([c[0] for c in info["size_classes"]])
+    nearest = np.abs(ratio[:, None] - scales[None, :]).argmin(axis=1)
+    return [float(np.mean(nearest == k)) for k in range(len(scales))]
+
+
 def stacking_responses(run_dir: Path) -> dict[str, float]:
     """Angle of repose and run checks from ``final.dump`` of a finished run.
 
     ``outflow`` is the fraction of spheres right of the baffle plane; ``mix_error`` the
     largest deviation of the inserted state fractions from the requested ones (LIGGGHTS'
-    number-based distribution drifts at high insertion rates); a run whose bed
+    number-based distribution drifts at high insertion rates), ``size_error`` the same for
+    the size classes of a size spread (nan without one: LIGGGHTS inserts each step's list
+    from the largest template down, so a crowded face drops the small seeds first); a run
+    whose bed
     jammed (no straight slope, under 8 % of the spheres out of the box) reports 90 degrees and
     ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
     does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
@@ -464,6 +510,11 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         want = {s: n / sum(info["counts"].values()) for s, n in info["counts"].items()}
         got = {s: float((sizes == k).mean()) for s, k in nsph.items()}
         mix_error = max(abs(got[s] - want[s]) for s in want)
+    size_error = float("nan")
+    if "size_classes" in info and not math.isnan(mix_error):
+        got_sizes = size_class_fractions(frame.atoms, info)
+        size_error = max(abs(g - c[1]) for g, c in zip(got_sizes, info["size_classes"],
+                                                        strict=True))
     return {
         "angle_deg": JAMMED_ANGLE if result is None else float(result.angle_deg),
         "angle_image_deg": angle_image,
@@ -474,6 +525,7 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
         "spheres_lost": float(lost),
         "toe_clearance": float(box["length"] + box["run_out"] - toe),
         "mix_error": mix_error,
+        "size_error": size_error,
         "seeds_missing": float(missing),
         "spheres_escaped": float(escaped),
         "attempts": float(len(steps)),
