@@ -343,10 +343,12 @@ class StackingTest:
             write_stl(mesh, run_dir / f"{name}.stl")
         dims = SeedDimensions(float(v["seed_length"]), float(v["seed_width"]),
                               float(v["seed_thickness"]))
+        max_radius = {}
         for state in p.counts:
             seed = build_seed(state, int(v["seed_spheres"]), int(v["seed_rows"]), dims)
             write_sphere_table(seed, run_dir / f"seed_{state}.txt")
             write_parts(seed, run_dir / f"seed_{state}.json")
+            max_radius[state] = float(seed.radii.max())
         (run_dir / "setup.in").write_text(setup_text(v, p))
         (run_dir / "setup_1.in").write_text("include setup.in\n")
         for attempt in range(2, int(v["unstable_retries"]) + 2):
@@ -362,9 +364,7 @@ class StackingTest:
         }
         if len(p.size_classes) > 1:  # without a spread the inputs stay as before (cached runs)
             info["size_classes"] = [[c.scale, c.fraction] for c in p.size_classes]
-            info["max_radius"] = {s: float(build_seed(s, int(v["seed_spheres"]),
-                                                      int(v["seed_rows"]), dims).radii.max())
-                                  for s in p.counts}
+            info["max_radius"] = max_radius  # of each state's nominal seed (size_error)
         (run_dir / "stacking_plan.json").write_text(json.dumps(info, indent=1) + "\n")
 
     def responses(self, run_dir: Path) -> dict[str, float]:
@@ -437,15 +437,15 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     number-based distribution drifts at high insertion rates), ``size_error`` the same for
     the size classes of a size spread (nan without one: LIGGGHTS inserts each step's list
     from the largest template down, so a crowded face drops the small seeds first); a run
-    whose bed
-    jammed (no straight slope, under 8 % of the spheres out of the box) reports 90 degrees and
-    ``jammed`` = 1; no slope with more outflow (a run that blew up) raises RicecalError, as
-    does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts the seeds LIGGGHTS
-    could not insert; a pile that lost spheres after the lift raises RicecalError (so
-    ``spheres_lost`` is 0 in every result); ``spheres_escaped`` counts the spheres outside
-    the channel (through a side wall or behind the left wall: a seed thrown through a wall);
-    ``attempts`` how often the deck ran the bed (more than 1 after a blow-up, each at half
-    the time step) and ``dt_used`` the time step of the attempt that counted.
+    whose bed jammed (no straight slope, under 8 % of the spheres out of the box) reports 90
+    degrees and ``jammed`` = 1; no slope with more outflow (a run that blew up) raises
+    RicecalError, as does a bed that lacks over 2 % of its seeds. ``seeds_missing`` counts
+    the seeds LIGGGHTS could not insert; a pile that lost spheres after the lift raises
+    RicecalError (so ``spheres_lost`` is 0 in every result); ``spheres_escaped`` counts the
+    spheres outside the channel (through a side wall or behind the left wall: a seed thrown
+    through a wall); ``attempts`` how often the deck ran the bed (more than 1 after a
+    blow-up, each at half the time step) and ``dt_used`` the time step of the attempt that
+    counted.
     """
     from ricecal.angle import from_particles
     from ricecal.parse.dump import read_last_frame
