@@ -70,3 +70,24 @@ def test_a_record_without_the_scatter_test_still_reads() -> None:
     old = {"bracketed": True, "groups": 3, "lowest": {"mean": 20.0}, "highest": {"mean": 30.0},
            "closest": {"mean": 26.0, "runs": 1, "at": {}}}
     assert reach_lines(old, "angle", 25.0)[0].startswith("Reach: the runs bracket the target 25")
+
+
+def test_the_closest_replicated_set_comes_with_the_interval_of_its_mean() -> None:
+    """Pooled SD sqrt(10/3) = 1.826 on 3 df (see above); two-sided t(0.975, 3) = 3.182
+    (table). The rr 0.10 triple: 29 +- 3.182 * 1.826 / sqrt(3) = 29 +- 3.355; the rr 0.04
+    pair: 21 +- 4.109. A single run (rr 0.07, 25) never counts as replicated."""
+    far = reach_summary([RUNS], ["rr", "mu", "random_seed"], "angle", 41.41)
+    best = far["closest_replicated"]
+    assert (best["mean"], best["runs"], best["at"]) == (29.0, 3, {"rr": 0.10})
+    assert best["ci95"] == pytest.approx([29 - 3.355, 29 + 3.355], abs=2e-3)
+    text = reach_lines(far, "angle", 41.41)[0]
+    assert "of the sets run more than once the closest is 29 (3 runs, 95 % interval " \
+           "25.65–32.35" in text
+    near = reach_summary([RUNS], ["rr", "mu", "random_seed"], "angle", 24.9)
+    assert near["closest"]["runs"] == 1  # the single run at 25 is closest ...
+    assert near["closest_replicated"]["mean"] == 21.0  # ... the pair is the closest replicated
+    assert near["closest_replicated"]["ci95"] == pytest.approx([21 - 4.109, 21 + 4.109],
+                                                               abs=2e-3)
+    alone = reach_summary([RUNS.iloc[[0, 2, 3]]], ["rr", "mu", "random_seed"], "angle", 41.41)
+    assert alone["closest_replicated"] is None
+    assert "more than once" not in reach_lines(alone, "angle", 41.41)[0]

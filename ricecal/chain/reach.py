@@ -10,6 +10,9 @@ Group means scatter like the runs behind them. Given the pooled run-to-run SD, a
 *clearly* above (below) the target when its one-sided 95 % bound, mean -/+ t * sd / sqrt(n),
 does; the target is *shown* to be bracketed only when groups lie clearly on both sides.
 Means that bracket the target within their own scatter say only that the runs cannot tell.
+A single run's mean is as noisy as one run, so the summary also names the closest set run
+more than once (typically the verification), with the 95 % interval of its mean: the
+closest value the runs actually establish.
 """
 
 from __future__ import annotations
@@ -28,11 +31,26 @@ def _describe(params: dict, values: pd.Series, varying: Sequence[str]) -> dict:
             "at": {k: float(params[k]) for k in varying}}
 
 
-def _half_width(runs: int, sd: float, dof: int) -> float:
-    """One-sided 95 % half-width of a mean of ``runs`` runs (inf when sd is unknown)."""
+def _half_width(runs: int, sd: float, dof: int, level: float = 0.95) -> float:
+    """Half-width of a mean of ``runs`` runs at t quantile ``level`` (0.95: one-sided 95 %,
+    0.975: two-sided); inf when sd is unknown."""
     if not (dof > 0 and math.isfinite(sd)):
         return math.inf
-    return float(stats.t.ppf(0.95, dof)) * sd / math.sqrt(runs)
+    return float(stats.t.ppf(level, dof)) * sd / math.sqrt(runs)
+
+
+def _closest_replicated(groups: list[tuple[dict, pd.Series]], target: float, sd: float,
+                        dof: int, varying: Sequence[str]) -> dict | None:
+    """The set run at least twice whose mean lies closest to ``target``, with the two-sided
+    95 % interval of its mean from the pooled ``sd``; None when no set was replicated."""
+    replicated = [g for g in groups if len(g[1]) >= 2]
+    if not replicated:
+        return None
+    params, values = min(replicated, key=lambda g: abs(float(g[1].mean()) - target))
+    out = _describe(params, values, varying)
+    half = _half_width(len(values), sd, dof, 0.975)
+    out["ci95"] = [out["mean"] - half, out["mean"] + half]
+    return out
 
 
 def reach_summary(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], response: str,
@@ -73,7 +91,25 @@ def reach_summary(ledgers: Iterable[pd.DataFrame], parameters: Sequence[str], re
         "highest": _describe(*groups[high], varying),
         "closest": _describe(*groups[close], varying),
         "ascent_at_limits": at_limit,
+        "closest_replicated": _closest_replicated(groups, target, sd, dof, varying),
     }
+
+
+def _point(at: dict) -> str:
+    """Parameter values as text, 4 significant digits: ``rr 0.1, mu 0.5``."""
+    return ", ".join(f"{name} {value:.4g}" for name, value in at.items()) or "every run"
+
+
+def _replicated_clause(reach: dict) -> str:
+    """``; of the sets run more than once ...`` (empty for a record without one)."""
+    best = reach.get("closest_replicated")
+    if not best:
+        return ""
+    low, high = best["ci95"]
+    interval = (f", 95 % interval {low:.4g}–{high:.4g}"
+                if math.isfinite(low) and math.isfinite(high) else "")
+    return (f"; of the sets run more than once the closest is {best['mean']:.4g} "
+            f"({best['runs']} runs{interval}, at {_point(best['at'])})")
 
 
 def reach_lines(reach: dict, response: str, target: float) -> list[str]:
@@ -97,11 +133,13 @@ def reach_lines(reach: dict, response: str, target: float) -> list[str]:
                 f"{target:.4g} beyond the run-to-run scatter (one-sided 95 %), so the runs "
                 f"do not show that a plausible parameter set reaches it; the closest mean is "
                 f"{reach['closest']['mean']:.4g} ({reach['closest']['runs']} run(s) at "
-                f"{reach['closest']['at']}).", ""]
+                f"{_point(reach['closest']['at'])}){_replicated_clause(reach)}.", ""]
     closest = reach["closest"]
     limited = (f"the ascent ended at the plausible limit of {', '.join(reach['ascent_at_limits'])}"
                if reach["ascent_at_limits"] else
                "no ascent factor reached its limit: the response stopped responding first")
     return [f"**The target {target:.4g} is out of reach** of the runs: the closest mean "
             f"{response} of {reach['groups']} parameter sets is {closest['mean']:.4g} "
-            f"({closest['runs']} run(s) at {closest['at']}); {limited}.", ""]
+            f"({closest['runs']} run(s) at {_point(closest['at'])})"
+            f"{_replicated_clause(reach)}; "
+            f"{limited}.", ""]
