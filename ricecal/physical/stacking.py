@@ -503,15 +503,15 @@ def stacking_responses(run_dir: Path) -> dict[str, float]:
     escaped = int((centre_out | (beyond_side > tol)).sum())
     toe = float((pos[:, 0] + rad).max())
     # state mix actually inserted, told apart by sphere count when the counts are unique
-    mix_error = float("nan")
+    mix_error = size_error = float("nan")
     nsph = info["nspheres"]
-    if "mol" in frame.atoms and len(set(nsph.values())) == len(nsph):
+    states_known = "mol" in frame.atoms and len(set(nsph.values())) == len(nsph)
+    if states_known:
         sizes = frame.atoms.groupby("mol").size()
         want = {s: n / sum(info["counts"].values()) for s, n in info["counts"].items()}
         got = {s: float((sizes == k).mean()) for s, k in nsph.items()}
         mix_error = max(abs(got[s] - want[s]) for s in want)
-    size_error = float("nan")
-    if "size_classes" in info and not math.isnan(mix_error):
+    if states_known and "size_classes" in info:
         got_sizes = size_class_fractions(frame.atoms, info)
         size_error = max(abs(g - c[1]) for g, c in zip(got_sizes, info["size_classes"],
                                                         strict=True))
