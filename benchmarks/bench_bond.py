@@ -43,6 +43,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -380,8 +381,13 @@ def read_matrix(dump: Path, n_bodies: int, first_id: int) -> np.ndarray:
 
 
 def rigid_case(folder: Path, window: int, repeat: int, grid: tuple[int, int, int] = SEED_GRID,
-               settle: tuple[int, int, int] = RIGID_SETTLE) -> dict[str, float]:
-    """Two passes (ricecal.seed.rigid), settle, then bonded / plain windows alternating."""
+               settle: tuple[int, int, int] = RIGID_SETTLE,
+               rate_exponent: float = 0.0) -> dict[str, float]:
+    """Two passes (ricecal.seed.rigid), settle, then bonded / plain windows alternating.
+
+    ``rate_exponent`` > 0 gives the bonds rate-dependent strengths (reference 1 /s), to time
+    that kernel variant.
+    """
     folder.mkdir()
     kinds = rigid_insertion(folder, grid)
     tseed, dseed = (folder / "seeds.txt").read_text().split()
@@ -404,6 +410,8 @@ def rigid_case(folder: Path, window: int, repeat: int, grid: tuple[int, int, int
         f"{x0!r} {x1!r} xlo xhi\n{y0!r} {y1!r} ylo yhi\n{z0!r} {z1!r} zlo zhi\n\n"
         "Atoms\n\n" + "\n".join(atoms) + "\n")
     _, bond = seed_kinds()
+    if rate_exponent > 0:
+        bond = replace(bond, rate_exponent=rate_exponent, rate_reference=1.0)
     pairs = rigid.bond_pairs(kinds)
     write_bond_file(folder / "bonds.txt", {1: bond}, pairs)
     heavy, damped, free = settle
@@ -559,9 +567,12 @@ def main() -> int:
     parser.add_argument("--repeat", type=int, default=3, help="alternating repeats")
     parser.add_argument("--cases", nargs="*", choices=CASES, default=list(CASES))
     parser.add_argument("--json", type=Path, help="also write the figures to this file")
+    parser.add_argument("--rate-exponent", type=float, default=0.0,
+                        help="rice_rigid only: rate-dependent bond strengths with this exponent")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_bond_") as tmp:
-        cases = [rigid_case(Path(tmp) / c, args.window, args.repeat) if c == "rice_rigid"
+        cases = [rigid_case(Path(tmp) / c, args.window, args.repeat,
+                            rate_exponent=args.rate_exponent) if c == "rice_rigid"
                  else bench_case(Path(tmp) / c, c, args.steps, args.repeat) for c in args.cases]
         pair = bench_pair(Path(tmp), args.pair_steps, args.repeat)
     for case in cases:

@@ -186,3 +186,21 @@ def test_responses_of_an_unfinished_run_name_the_missing_file(tmp_path: Path) ->
     test.prepare(values, tmp_path)
     with pytest.raises(RicecalError, match="blade_force.txt"):
         test.responses(tmp_path)
+
+
+def test_rate_dependent_bonds_reach_the_bond_file_only_when_asked(tmp_path: Path) -> None:
+    test = ShearTest()
+    values = {k: p.default for k, p in PARAMETERS.items()} | {"state": "bud2"}
+    test.prepare(values, tmp_path / "plain")
+    plain = [ln for ln in (tmp_path / "plain" / "bonds.txt").read_text().splitlines()
+             if ln.startswith("type")]
+    assert len(plain) == 2 and not any("rate_" in ln for ln in plain)
+    test.prepare(values | {"bond_rate_exponent": 0.2, "bond_rate_reference": 50.0},
+                 tmp_path / "rated")
+    rated = [ln.split() for ln in (tmp_path / "rated" / "bonds.txt").read_text().splitlines()
+             if ln.startswith("type")]
+    for words, before in zip(rated, plain, strict=True):
+        assert words[:-4] == before.split()  # the same bond, with the two keys appended
+        assert words[-4:] == ["rate_exponent", "0.2", "rate_reference", "50.0"]
+    with pytest.raises(RicecalError, match="bond_rate_exponent"):
+        render_deck(test.template, values | {"bond_rate_exponent": 2.0}, PARAMETERS)

@@ -69,6 +69,8 @@ BondParams parse_params(const Ctx &c, const std::vector<std::string> &toks, size
     else if (key == "radius") p.radius = parse_real(c, key, val, false);
     else if (key == "lambda") p.lambda = parse_real(c, key, val, false);
     else if (key == "damp") p.damp = parse_real(c, key, val, false);
+    else if (key == "rate_exponent") p.rate_exponent = parse_real(c, key, val, false);
+    else if (key == "rate_reference") p.rate_reference = parse_real(c, key, val, false);
     else c.fail("unknown bond parameter '" + key + "'");
   }
   const char *required[] = {"Sn", "St", "sigma_c", "tau_c"};
@@ -82,6 +84,11 @@ BondParams parse_params(const Ctx &c, const std::vector<std::string> &toks, size
   if (seen.count("radius") && !(p.radius > 0)) c.fail("radius: must be > 0");
   if (seen.count("lambda") && !(p.lambda > 0)) c.fail("lambda: must be > 0");
   if (!(p.damp >= 0)) c.fail("damp: must be >= 0");
+  if (seen.count("rate_exponent") != seen.count("rate_reference"))
+    c.fail(seen.count("rate_exponent") ? "rate_exponent: needs rate_reference"
+                                       : "rate_reference: needs rate_exponent");
+  if (!(p.rate_exponent >= 0 && p.rate_exponent <= 10)) c.fail("rate_exponent: must be in [0, 10]");
+  if (!(p.rate_reference > 0)) c.fail("rate_reference: must be > 0");
   return p;
 }
 

@@ -17,6 +17,9 @@ struct BondParams {
   double radius = -1.0;   // bond radius R_B [m]
   double lambda = -1.0;   // radius multiplier (R_B = lambda * min(r1, r2))
   double damp = 0.0;      // fraction of critical damping of the bond springs
+  // rate-dependent strength: sigma_c and tau_c times max(1, rate / rate_reference)^rate_exponent
+  double rate_exponent = 0.0;   // 0: strengths independent of the loading rate
+  double rate_reference = 1.0;  // reference strain rate [1/s]
 };
 
 struct BondDecl {

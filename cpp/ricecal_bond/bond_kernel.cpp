@@ -17,7 +17,7 @@ namespace {
 
 // Every line mirrors the scalar Vec3 code of the model, operation by operation (same
 // rounding): cross(a, b) = (ay bz - az by, az bx - ax bz, ax by - ay bx), dot left to right.
-template <bool Integrate, bool Damp>
+template <bool Integrate, bool Damp, bool Rate>
 inline __attribute__((always_inline)) void kernel(double *const *c, const long *__restrict i1,
                                                   const long *__restrict i2,
                                                   const double *__restrict x,
@@ -38,6 +38,10 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
   const double *__restrict r_over_J = c[C_R_OVER_J];
   const double *__restrict sigma_c = c[C_SIGMA_C];
   const double *__restrict tau_c = c[C_TAU_C];
+  const double *__restrict rate_n = c[C_RATE_N];
+  const double *__restrict inv_rate_ref = c[C_INV_RATE_REF];
+  const double *__restrict rb = c[C_RB];
+  double *__restrict sdif = c[C_DIF];
   double *__restrict snx = c[C_NX];
   double *__restrict sny = c[C_NY];
   double *__restrict snz = c[C_NZ];
@@ -132,9 +136,19 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
       sMtx[k] = Mtx;
       sMty[k] = Mty;
       sMtz[k] = Mtz;
+      // strength factor max(1, rate / rate_ref)^n, rate = (|v| + R_B |w|) / L: the fastest
+      // relative speed of a point of the bond section per bond length (docs/bonds.md)
+      double dif = 1.0;
+      if (Rate) {
+        const double speed = std::sqrt(vrx * vrx + vry * vry + vrz * vrz) +
+                             rb[k] * std::sqrt(wrx * wrx + wry * wry + wrz * wrz);
+        const double ratio = speed * inv_L * inv_rate_ref[k];
+        dif = ratio > 1.0 ? std::exp(rate_n[k] * std::log(ratio)) : 1.0;
+        sdif[k] = dif;
+      }
       // sigma >= sigma_c and tau >= tau_c without square roots
-      const double room_t = sigma_c[k] + Fn * inv_A[k];
-      const double room_s = tau_c[k] - std::fabs(Mn) * r_over_J[k];
+      const double room_t = sigma_c[k] * dif + Fn * inv_A[k];
+      const double room_s = tau_c[k] * dif - std::fabs(Mn) * r_over_J[k];
       const double mt2 = (Mtx * Mtx + Mty * Mty + Mtz * Mtz) * r_over_I[k] * r_over_I[k];
       const double ft2 = (Ftx * Ftx + Fty * Fty + Ftz * Ftz) * inv_A[k] * inv_A[k];
       // (bitwise | on purpose: no branches, so the loop vectorises)
@@ -173,26 +187,31 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
 }
 
 // One clone per instruction set (see RICECAL_CLONES) for each variant of the kernel.
-#define RICECAL_KERNEL(name, integrate, damp)                                         \
+#define RICECAL_KERNEL(name, integrate, damp, rate)                                   \
   RICECAL_CLONES void name(double *const *c, const long *i1, const long *i2, const double *x, \
                            const double *v, const double *w, size_t n, double dt) {  \
-    kernel<integrate, damp>(c, i1, i2, x, v, w, n, dt);                               \
+    kernel<integrate, damp, rate>(c, i1, i2, x, v, w, n, dt);                         \
   }
-RICECAL_KERNEL(kernel_step, true, false)
-RICECAL_KERNEL(kernel_step_damp, true, true)
-RICECAL_KERNEL(kernel_setup, false, false)
-RICECAL_KERNEL(kernel_setup_damp, false, true)
+RICECAL_KERNEL(kernel_step, true, false, false)
+RICECAL_KERNEL(kernel_step_damp, true, true, false)
+RICECAL_KERNEL(kernel_step_rate, true, false, true)
+RICECAL_KERNEL(kernel_step_damp_rate, true, true, true)
+RICECAL_KERNEL(kernel_setup, false, false, false)
+RICECAL_KERNEL(kernel_setup_damp, false, true, false)
 #undef RICECAL_KERNEL
 
 }  // namespace
 
 void bond_kernel(BondTable &t, size_t start, size_t n, const double *x, const double *v,
-                 const double *w, double dt, bool integrate, bool damp) {
+                 const double *w, double dt, bool integrate, bool damp, bool rate) {
   double *c[N_COL];
   for (int k = 0; k < N_ROW_COL; ++k) c[k] = t.col[k].data() + start;
   for (int k = N_ROW_COL; k < N_COL; ++k) c[k] = t[static_cast<Col>(k)];
   const long *i1 = t.i1.data() + start, *i2 = t.i2.data() + start;
-  if (integrate) {
+  if (integrate && rate) {  // (the rate only enters the break test, so setup ignores it)
+    if (damp) kernel_step_damp_rate(c, i1, i2, x, v, w, n, dt);
+    else kernel_step_rate(c, i1, i2, x, v, w, n, dt);
+  } else if (integrate) {
     if (damp) kernel_step_damp(c, i1, i2, x, v, w, n, dt);
     else kernel_step(c, i1, i2, x, v, w, n, dt);
   } else {

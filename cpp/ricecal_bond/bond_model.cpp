@@ -130,16 +130,18 @@ bool BondModel::add_bond(long id1, long id2, int type, const BondParams &p,
   }
   b.n = (1.0 / L) * d;
   const double row[] = {b.f1, b.kn, b.kt, b.ktw, b.kb, b.cn, b.ct, b.ctw, b.cb, b.inv_A,
-                        b.r_over_I, b.r_over_J, p.sigma_c, p.tau_c, b.n.x, b.n.y, b.n.z};
+                        b.r_over_I, b.r_over_J, p.sigma_c, p.tau_c, p.rate_exponent,
+                        1.0 / p.rate_reference, b.rb, b.n.x, b.n.y, b.n.z};
   const size_t nrow = sizeof(row) / sizeof(row[0]);
   for (int c = 0; c < N_ROW_COL; ++c)
-    table_.col[c].push_back(static_cast<size_t>(c) < nrow ? row[c] : 0.0);
+    table_.col[c].push_back(static_cast<size_t>(c) < nrow ? row[c] : (c == C_DIF ? 1.0 : 0.0));
   table_.bond.push_back(static_cast<int>(bonds_.size()));
   table_.tag1.push_back(static_cast<int>(id1));
   table_.tag2.push_back(static_cast<int>(id2));
   table_.i1.push_back(i);
   table_.i2.push_back(j);
   if (p.damp > 0) any_damp_ = true;
+  if (p.rate_exponent > 0) any_rate_ = true;
   bonds_.push_back(b);
   return true;
 }
@@ -335,7 +337,8 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, lon
   broken_rows_.clear();
   for (size_t start = 0; start < n; start += kBlock) {
     const size_t m = std::min(kBlock, n - start);
-    bond_kernel(t, start, m, atom->x[0], atom->v[0], atom->omega[0], dt, integrate, any_damp_);
+    bond_kernel(t, start, m, atom->x[0], atom->v[0], atom->omega[0], dt, integrate, any_damp_,
+                any_rate_);
     if (integrate) {
       bool any = false;
       for (size_t k = 0; k < m; ++k) any |= brk[k] != 0.0;
@@ -359,8 +362,9 @@ void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &b
     b.active = false;
     ++nbroken_;
     // the kernel's test again, on the same numbers, to name the mode
-    const double room_t = b.p.sigma_c + b.Fn * b.inv_A;
-    const double room_s = b.p.tau_c - std::fabs(b.Mn) * b.r_over_J;
+    const double dif = table_[C_DIF][r];
+    const double room_t = b.p.sigma_c * dif + b.Fn * b.inv_A;
+    const double room_s = b.p.tau_c * dif - std::fabs(b.Mn) * b.r_over_J;
     const bool tension =
         room_t <= 0 || dot(b.Mt, b.Mt) * b.r_over_I * b.r_over_I >= room_t * room_t;
     const bool shear = room_s <= 0 || dot(b.Ft, b.Ft) * b.inv_A * b.inv_A >= room_s * room_s;

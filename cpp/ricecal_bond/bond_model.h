@@ -107,6 +107,7 @@ class BondModel {
   std::vector<Bond> bonds_;  // every bond ever made; state of intact ones lives in table_
   BondTable table_;          // intact bonds (row order: see bond_kernel.h)
   bool any_damp_ = false;
+  bool any_rate_ = false;  // some bond has a rate-dependent strength
   std::vector<size_t> broken_rows_;  // rows the kernel flagged as broken in this apply()
   std::vector<int> event_bond_;  // bond index of each event of the current apply()
   std::set<std::pair<long, long> > pairs_;  // every bond ever made, broken ones included

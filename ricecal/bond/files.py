@@ -12,6 +12,8 @@ import numpy as np
 from ricecal.errors import RicecalError
 
 SEED_MODES = ("none", "molecule", "property")
+#: Largest rate exponent the driver accepts (strength ~ rate^n; measured n are 0.01-0.3).
+MAX_RATE_EXPONENT = 10.0
 
 
 def _positive(name: str, value: float, allow_inf: bool = False) -> float:
@@ -28,7 +30,11 @@ def _num(value: float) -> str:
 
 @dataclass(frozen=True)
 class BondType:
-    """One parallel-bond material: stiffness per area [N/m^3], strengths [Pa], radius."""
+    """One parallel-bond material: stiffness per area [N/m^3], strengths [Pa], radius.
+
+    ``rate_exponent`` n > 0 makes the strengths rate-dependent: both are multiplied by
+    max(1, rate / rate_reference)^n, rate = (|v| + R_B |w|) / L in 1/s (docs/bonds.md).
+    """
 
     Sn: float
     St: float
@@ -37,6 +43,8 @@ class BondType:
     radius: float | None = None
     lambda_: float | None = 1.0
     damp: float = 0.0
+    rate_exponent: float = 0.0
+    rate_reference: float | None = None
 
     def __post_init__(self) -> None:
         _positive("Sn", self.Sn)
@@ -51,13 +59,23 @@ class BondType:
             _positive("lambda", self.lambda_)
         if not (math.isfinite(self.damp) and self.damp >= 0):
             raise RicecalError(f"bond parameter damp: must be finite and >= 0, got {self.damp!r}")
+        n = float(self.rate_exponent)
+        if not (math.isfinite(n) and 0 <= n <= MAX_RATE_EXPONENT):
+            raise RicecalError(f"bond parameter rate_exponent: must be in [0, "
+                               f"{MAX_RATE_EXPONENT}], got {self.rate_exponent!r}")
+        if n > 0 and self.rate_reference is None:
+            raise RicecalError("bond parameter rate_reference: needed when rate_exponent > 0")
+        if self.rate_reference is not None:
+            _positive("rate_reference", self.rate_reference)
 
     def line_params(self) -> str:
         """The 'key value' part of a type line."""
         size = f"radius {_num(self.radius)}" if self.radius is not None else (
             f"lambda {_num(self.lambda_)}")  # type: ignore[arg-type]
+        rate = (f" rate_exponent {_num(self.rate_exponent)} rate_reference "
+                f"{_num(self.rate_reference)}" if self.rate_exponent > 0 else "")  # type: ignore[arg-type]
         return (f"Sn {_num(self.Sn)} St {_num(self.St)} sigma_c {_num(self.sigma_c)} "
-                f"tau_c {_num(self.tau_c)} {size} damp {_num(self.damp)}")
+                f"tau_c {_num(self.tau_c)} {size} damp {_num(self.damp)}{rate}")
 
 
 @dataclass(frozen=True)

@@ -61,6 +61,11 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _P("bond_radius", 0.5e-3, 0.05e-3, 1.0e-3, doc="bond radius R_B m (capped, see bonded.py)"),
     _P("bond_damping", 0.1, 0.0, 1.0, doc="bond damping, fraction of critical"),
     _P("bud_strength_factor", 10.0, 1.0, 1.0e6, doc="bud-bud bond strength / joint strength"),
+    _P("bond_rate_exponent", 0.0, 0.0, 1.0,
+       doc="rate-dependent strengths: sigma_c, tau_c times max(1, rate / "
+           "bond_rate_reference)^n (0: off; docs/bonds.md)"),
+    _P("bond_rate_reference", 1.0, 1.0e-6, 1.0e6,
+       doc="strain rate (1/s) above which the bond strengths grow, with bond_rate_exponent"),
     _P("blade_speed", 0.01, 1.0e-4, 0.2, doc="blade speed m/s (paper 5e-4)"),
     _P("max_displacement", 4.0e-3, 0.02e-3, 10.0e-3, doc="stop after this travel m"),
     _P("blade_offset", 0.02e-3, 0.0, 2.0e-3, doc="blade near face - matrix tip in x, m"),
@@ -156,8 +161,10 @@ def _bonds(v: Mapping[str, Value]) -> tuple[BondType, BondType]:
     sc, tc, damp = float(v["sigma_c"]), float(v["tau_c"]), float(v["bond_damping"])
     f = float(v["bud_strength_factor"])
     rb = float(v["bond_radius"])
-    return (BondType(sn, st, sc, tc, radius=rb, damp=damp),
-            BondType(sn, st, sc * f, tc * f, radius=rb, damp=damp))
+    n = float(v["bond_rate_exponent"])
+    rate = {"rate_exponent": n, "rate_reference": float(v["bond_rate_reference"])} if n > 0 else {}
+    return (BondType(sn, st, sc, tc, radius=rb, damp=damp, **rate),
+            BondType(sn, st, sc * f, tc * f, radius=rb, damp=damp, **rate))
 
 
 def bonded_seed(params: Mapping[str, Value]) -> BondedSeed:

@@ -46,10 +46,15 @@ def groups() -> dict[str, dict[str, dict[str, Value]]]:
     speeds = {f"{s}:v={v:g}": {**_paper(s), "blade_speed": v}
               for s in ("broken_breast", "bud2") for v in (0.02, 0.01, 0.005, 0.0025)}
     speeds["bud2:v=0.0005"] = {**_paper("bud2"), "blade_speed": 5e-4}
+    # rate-dependent strengths (exponent 0.2, reference 1 /s) against the rate-independent bond
+    rate = {f"bud2:n={n:g}:v={v:g}": {**_paper("bud2"), "blade_speed": v, **(
+        {"bond_rate_exponent": n, "bond_rate_reference": 1.0} if n else {})}
+        for n in (0.0, 0.2) for v in (5e-4, 0.01, 0.1)}
     return {
         "paper": {f"{s}:paper": _paper(s) for s in states},
         "centre": {f"{s}:centre": {"state": s, **CENTRE} for s in states},
         "quasi_static": speeds,
+        "rate": rate,
         "oat": oat,
         "stiff": {f"{s}:Sn=St={k:g}": {"state": s, "sn": k, "st": k, "sigma_c": 1.05e6,
                                        "tau_c": 1.05e6}

@@ -181,8 +181,7 @@ def write_seed_bonds(bonded: BondedSeed, path: Path, joint: BondType, internal: 
         if key not in keys:
             keys[key] = len(keys) + 1
             base = joint if is_joint else internal
-            types[keys[key]] = BondType(base.Sn, base.St, base.sigma_c, base.tau_c, radius=rb,
-                                        damp=base.damp)
+            types[keys[key]] = replace(base, radius=rb)
         kinds.append(keys[key])
     return write_bond_file(path, types, bonded.pairs + 1, kinds)
 

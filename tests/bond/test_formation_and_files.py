@@ -92,6 +92,12 @@ GOOD = "type 1 Sn 1e10 St 5e9 sigma_c 1e6 tau_c 1e6 lambda 1\n"
     (GOOD + "1 1 1\n", "bad.txt:2: a bond needs two different atoms"),
     (GOOD + "form step 0 atom_types 1 2 gap 1e-5 type 1 seed maybe\n", "bad.txt:2: seed:"),
     (GOOD + "bond 1 2 1\n", "bad.txt:2: unknown line start 'bond'"),
+    (GOOD.replace("\n", " rate_exponent 0.2\n"), "bad.txt:1: rate_exponent: needs rate_reference"),
+    (GOOD.replace("\n", " rate_reference 1\n"), "bad.txt:1: rate_reference: needs rate_exponent"),
+    (GOOD.replace("\n", " rate_exponent -0.1 rate_reference 1\n"),
+     "bad.txt:1: rate_exponent: must be in [0, 10]"),
+    (GOOD.replace("\n", " rate_exponent 0.1 rate_reference 0\n"),
+     "bad.txt:1: rate_reference: must be > 0"),
 ])
 def test_bad_bond_file_is_one_line_error_exit_2(tmp_path, driver, text, message):
     proc = _run_bad(tmp_path, text)
