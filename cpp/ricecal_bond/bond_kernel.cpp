@@ -38,10 +38,8 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
   const double *__restrict r_over_J = c[C_R_OVER_J];
   const double *__restrict sigma_c = c[C_SIGMA_C];
   const double *__restrict tau_c = c[C_TAU_C];
-  const double *__restrict rate_n = c[C_RATE_N];
   const double *__restrict inv_rate_ref = c[C_INV_RATE_REF];
   const double *__restrict rb = c[C_RB];
-  double *__restrict sdif = c[C_DIF];
   double *__restrict snx = c[C_NX];
   double *__restrict sny = c[C_NY];
   double *__restrict snz = c[C_NZ];
@@ -63,6 +61,7 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
   double *__restrict oT2y = c[C_T2Y];
   double *__restrict oT2z = c[C_T2Z];
   double *__restrict broken = c[C_BROKEN];
+  double *__restrict ratio = c[C_RATIO];
 #pragma omp simd
   for (size_t k = 0; k < n; ++k) {
     const long a1 = 3 * i1[k], a2 = 3 * i2[k];  // atom rows (LIGGGHTS arrays are contiguous)
@@ -136,19 +135,17 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
       sMtx[k] = Mtx;
       sMty[k] = Mty;
       sMtz[k] = Mtz;
-      // strength factor max(1, rate / rate_ref)^n, rate = (|v| + R_B |w|) / L: the fastest
-      // relative speed of a point of the bond section per bond length (docs/bonds.md)
-      double dif = 1.0;
+      // rate = (|v| + R_B |w|) / L: the fastest relative speed of a point of the bond
+      // section per bond length (docs/bonds.md), over the reference rate
       if (Rate) {
         const double speed = std::sqrt(vrx * vrx + vry * vry + vrz * vrz) +
                              rb[k] * std::sqrt(wrx * wrx + wry * wry + wrz * wrz);
-        const double ratio = speed * inv_L * inv_rate_ref[k];
-        dif = ratio > 1.0 ? std::exp(rate_n[k] * std::log(ratio)) : 1.0;
-        sdif[k] = dif;
+        ratio[k] = speed * inv_L * inv_rate_ref[k];
       }
-      // sigma >= sigma_c and tau >= tau_c without square roots
-      const double room_t = sigma_c[k] * dif + Fn * inv_A[k];
-      const double room_s = tau_c[k] * dif - std::fabs(Mn) * r_over_J[k];
+      // sigma >= sigma_c and tau >= tau_c without square roots (the same test as
+      // break_test in bond_model.cpp, at factor 1)
+      const double room_t = sigma_c[k] + Fn * inv_A[k];
+      const double room_s = tau_c[k] - std::fabs(Mn) * r_over_J[k];
       const double mt2 = (Mtx * Mtx + Mty * Mty + Mtz * Mtz) * r_over_I[k] * r_over_I[k];
       const double ft2 = (Ftx * Ftx + Fty * Fty + Ftz * Ftz) * inv_A[k] * inv_A[k];
       // (bitwise | on purpose: no branches, so the loop vectorises)

@@ -20,17 +20,17 @@ enum Col {
   // constants
   C_F1, C_KN, C_KT, C_KTW, C_KB, C_CN, C_CT, C_CTW, C_CB, C_INV_A, C_R_OVER_I, C_R_OVER_J,
   C_SIGMA_C, C_TAU_C,
-  // rate-dependent strength (read by the rate variant only): exponent, 1 / reference rate,
-  // bond radius
+  // rate-dependent strength: exponent, 1 / reference rate, bond radius
   C_RATE_N, C_INV_RATE_REF, C_RB,
   // state carried between steps (bond axis, Fn, Ft, Mn, Mt)
   C_NX, C_NY, C_NZ, C_FN, C_FTX, C_FTY, C_FTZ, C_MN, C_MTX, C_MTY, C_MTZ,
-  // strength factor of the last integrated step (1 unless the rate variant raised it)
+  // strength factor at the break (1 unless a rate-dependent strength was raised)
   C_DIF,
   N_ROW_COL,  // the columns above have one row per bond, the ones below kBlock rows
   // results for one block of rows: force on atom 2, torques on atoms 1 and 2, broken flag
-  // of this step (1.0 = broke)
-  C_FX = N_ROW_COL, C_FY, C_FZ, C_T1X, C_T1Y, C_T1Z, C_T2X, C_T2Y, C_T2Z, C_BROKEN,
+  // of this step at the rate-independent strengths (1.0 = broke), and (rate variant) the
+  // bond's strain rate over the reference rate
+  C_FX = N_ROW_COL, C_FY, C_FZ, C_T1X, C_T1Y, C_T1Z, C_T2X, C_T2Y, C_T2Z, C_BROKEN, C_RATIO,
   N_COL
 };
 
@@ -58,7 +58,9 @@ struct BondTable {
 // breaks in C_BROKEN (the caller must not apply the results of broken rows); else only
 // evaluate the stored state.
 // damp: include the dashpots (all-zero coefficients give the same forces, only slower).
-// rate: scale the strengths by the rate factor (C_DIF; exponent 0 gives factor 1, only slower).
+// rate: also write rate / rate_reference of each row to C_RATIO.  The kernel's break test
+// always uses the rate-independent strengths: a raised strength can only keep a bond that
+// broke there, so the caller re-tests those rows only (BondModel::apply_rows).
 void bond_kernel(BondTable &t, size_t start, size_t n, const double *x, const double *v,
                  const double *w, double dt, bool integrate, bool damp, bool rate);
 

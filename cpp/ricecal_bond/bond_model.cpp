@@ -87,6 +87,20 @@ void scatter(BondTable &tab, size_t start, size_t m, double *__restrict f, doubl
   }
 }
 
+// The kernel's break test on row r's stored state, with both strengths times dif.
+void break_test(BondTable &t, size_t r, double dif, bool &tension, bool &shear) {
+  const double inv_A = t[C_INV_A][r], r_over_I = t[C_R_OVER_I][r];
+  const double Fn = t[C_FN][r], Mn = t[C_MN][r];
+  const double Ftx = t[C_FTX][r], Fty = t[C_FTY][r], Ftz = t[C_FTZ][r];
+  const double Mtx = t[C_MTX][r], Mty = t[C_MTY][r], Mtz = t[C_MTZ][r];
+  const double room_t = t[C_SIGMA_C][r] * dif + Fn * inv_A;
+  const double room_s = t[C_TAU_C][r] * dif - std::fabs(Mn) * t[C_R_OVER_J][r];
+  const double mt2 = (Mtx * Mtx + Mty * Mty + Mtz * Mtz) * r_over_I * r_over_I;
+  const double ft2 = (Ftx * Ftx + Fty * Fty + Ftz * Ftz) * inv_A * inv_A;
+  tension = room_t <= 0 || mt2 >= room_t * room_t;
+  shear = room_s <= 0 || ft2 >= room_s * room_s;
+}
+
 }  // namespace
 
 bool BondModel::add_bond(long id1, long id2, int type, const BondParams &p,
@@ -329,7 +343,8 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, lon
   }
   const size_t n = table_.size();
   BondTable &t = table_;
-  const double *brk = t[C_BROKEN];
+  double *brk = t[C_BROKEN];
+  const double *ratio = t[C_RATIO];
   double *Fx = t[C_FX], *Fy = t[C_FY], *Fz = t[C_FZ];
   double *T1x = t[C_T1X], *T1y = t[C_T1Y], *T1z = t[C_T1Z];
   double *T2x = t[C_T2X], *T2y = t[C_T2Y], *T2z = t[C_T2Z];
@@ -344,6 +359,10 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, lon
       for (size_t k = 0; k < m; ++k) any |= brk[k] != 0.0;
       for (size_t k = 0; any && k < m; ++k) {
         if (brk[k] == 0.0) continue;  // a broken bond's force is not applied
+        if (any_rate_ && !still_breaks(start + k, ratio[k])) {
+          brk[k] = 0.0;
+          continue;
+        }
         Fx[k] = Fy[k] = Fz[k] = T1x[k] = T1y[k] = T1z[k] = T2x[k] = T2y[k] = T2z[k] = 0.0;
         broken_rows_.push_back(start + k);
       }
@@ -351,6 +370,17 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, lon
     scatter(t, start, m, f0, t0);
   }
   if (!broken_rows_.empty()) record_breaks(step, time, breaks);
+}
+
+bool BondModel::still_breaks(size_t r, double ratio) {
+  BondTable &t = table_;
+  const double n = t[C_RATE_N][r];
+  const double dif = (n > 0 && ratio > 1.0) ? std::exp(n * std::log(ratio)) : 1.0;
+  t[C_DIF][r] = dif;
+  if (dif == 1.0) return true;
+  bool tension = false, shear = false;
+  break_test(t, r, dif, tension, shear);
+  return tension || shear;
 }
 
 void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &breaks) {
@@ -361,13 +391,9 @@ void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &b
     update_stresses(b);
     b.active = false;
     ++nbroken_;
-    // the kernel's test again, on the same numbers, to name the mode
-    const double dif = table_[C_DIF][r];
-    const double room_t = b.p.sigma_c * dif + b.Fn * b.inv_A;
-    const double room_s = b.p.tau_c * dif - std::fabs(b.Mn) * b.r_over_J;
-    const bool tension =
-        room_t <= 0 || dot(b.Mt, b.Mt) * b.r_over_I * b.r_over_I >= room_t * room_t;
-    const bool shear = room_s <= 0 || dot(b.Ft, b.Ft) * b.inv_A * b.inv_A >= room_s * room_s;
+    // the test again, on the same numbers, to name the mode
+    bool tension = false, shear = false;
+    break_test(table_, r, table_[C_DIF][r], tension, shear);
     const char *mode = tension && shear ? "tension+shear" : (tension ? "tension" : "shear");
     breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, mode});
     event_bond_.push_back(table_.bond[r]);

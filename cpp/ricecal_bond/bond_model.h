@@ -102,6 +102,9 @@ class BondModel {
   };
   AtomLayout layout_{};
   bool layout_valid_ = false;
+  // Row r broke at its rate-independent strengths: true if it still breaks at the strengths
+  // raised by its rate factor max(1, ratio)^n (stored in C_DIF).
+  bool still_breaks(size_t r, double ratio);
   // Marks broken_rows_ as broken, logs them and drops them from table_.
   void record_breaks(long step, double time, std::vector<BreakEvent> &breaks);
   std::vector<Bond> bonds_;  // every bond ever made; state of intact ones lives in table_
