@@ -334,7 +334,7 @@ void BondModel::apply_rows(LAMMPS_NS::Atom *atom, double dt, bool integrate, lon
       sync_row(r);
       b.active = false;
       ++nbroken_;
-      breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, "lost"});
+      breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, 1.0, "lost"});
       event_bond_.push_back(table_.bond[r]);
     }
     remove_rows(flag);
@@ -393,9 +393,10 @@ void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &b
     ++nbroken_;
     // the test again, on the same numbers, to name the mode
     bool tension = false, shear = false;
-    break_test(table_, r, table_[C_DIF][r], tension, shear);
+    const double dif = table_[C_DIF][r];
+    break_test(table_, r, dif, tension, shear);
     const char *mode = tension && shear ? "tension+shear" : (tension ? "tension" : "shear");
-    breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, mode});
+    breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, dif, mode});
     event_bond_.push_back(table_.bond[r]);
     flag[r] = 1;
   }

@@ -42,7 +42,8 @@ struct BreakEvent {
   long id1, id2;
   int type;
   double sigma, tau;
-  std::string mode;  // tension | shear | tension+shear | lost
+  double strength_factor;  // the rate factor the strengths were raised by (1: none)
+  std::string mode;        // tension | shear | tension+shear | lost
 };
 
 struct BondTotals {

@@ -98,7 +98,7 @@ void Driver::before_run() {
     if (atom->map_style == 0)
       throw BondError("ricecal-bond: the deck must set 'atom_modify map array' before the box");
     breaks_out_ = open_out(opt_.breaks);
-    breaks_out_ << "step,time,id1,id2,type,sigma,tau,mode\n";
+    breaks_out_ << "step,time,id1,id2,type,sigma,tau,strength_factor,mode\n";
     breaks_out_.flush();
     if (!opt_.state.empty()) {
       state_out_ = open_out(opt_.state);
@@ -176,7 +176,7 @@ void Driver::on_force(long step) {
                static_cast<long long>(lmp_->neighbor->ncalls));
   for (const BreakEvent &e : pending_)
     breaks_out_ << e.step << "," << e.time << "," << e.id1 << "," << e.id2 << "," << e.type << ","
-                << e.sigma << "," << e.tau << "," << e.mode << "\n";
+                << e.sigma << "," << e.tau << "," << e.strength_factor << "," << e.mode << "\n";
   const bool want_state = state_out_.is_open() && step % opt_.state_every == 0 &&
                           step != last_state_step_;
   if (want_state) write_state(step, time);

@@ -8,7 +8,7 @@ import pandas as pd
 
 from ricecal.errors import RicecalError
 
-BREAK_COLUMNS = ["step", "time", "id1", "id2", "type", "sigma", "tau", "mode"]
+BREAK_COLUMNS = ["step", "time", "id1", "id2", "type", "sigma", "tau", "strength_factor", "mode"]
 STATE_COLUMNS = ["step", "time", "nbonds", "nbroken", "energy", "fn_sum", "ft_sum", "mn_sum",
                  "mt_sum", "sigma_max", "tau_max"]
 FORCE_COLUMNS = ["id1", "id2", "type", "active", "radius", "fn", "ftx", "fty", "ftz", "mn", "mtx",
@@ -29,7 +29,8 @@ def _read(path: Path, columns: list[str]) -> pd.DataFrame:
 
 
 def read_breaks(path: Path) -> pd.DataFrame:
-    """Broken bonds: one row per break (step, time, id1, id2, type, sigma, tau, mode)."""
+    """Broken bonds: one row per break (step, time, id1, id2, type, sigma, tau, strength
+    factor, mode)."""
     return _read(path, BREAK_COLUMNS)
 
 

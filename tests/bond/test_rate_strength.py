@@ -73,6 +73,7 @@ def test_tension_strength_grows_as_rate_to_the_n(bonded_run, v):
     assert abs(event.step - expected) <= 1, (event.step, expected)
     # the break stress is sigma_c times (v / (L r0))^n: about 2.0 at 0.01 m/s, 3.0 at 0.04
     length = D + v * event.step * DT
+    assert event.strength_factor == pytest.approx(factor(v / length), rel=1e-6)
     assert event.sigma == pytest.approx(SIGMA_C * factor(v / length), rel=0.005)
 
 
@@ -81,6 +82,7 @@ def test_rate_below_the_reference_leaves_the_strength_unchanged(bonded_run):
                                           rate_exponent=N, rate_reference=100.0), 800)
     event = res.breaks_frame().iloc[0]
     assert event.step == math.ceil(SIGMA_C / (SN * 0.01 * DT))  # the rate-independent step
+    assert event.strength_factor == 1.0
 
 
 def test_shear_strength_is_raised_by_the_same_factor(bonded_run):
