@@ -142,15 +142,10 @@ inline __attribute__((always_inline)) void kernel(double *const *c, const long *
                              rb[k] * std::sqrt(wrx * wrx + wry * wry + wrz * wrz);
         ratio[k] = speed * inv_L * inv_rate_ref[k];
       }
-      // sigma >= sigma_c and tau >= tau_c without square roots (the same test as
-      // break_test in bond_model.cpp, at factor 1)
-      const double room_t = sigma_c[k] + Fn * inv_A[k];
-      const double room_s = tau_c[k] - std::fabs(Mn) * r_over_J[k];
-      const double mt2 = (Mtx * Mtx + Mty * Mty + Mtz * Mtz) * r_over_I[k] * r_over_I[k];
-      const double ft2 = (Ftx * Ftx + Fty * Fty + Ftz * Ftz) * inv_A[k] * inv_A[k];
-      // (bitwise | on purpose: no branches, so the loop vectorises)
-      const bool tension = (room_t <= 0) | (mt2 >= room_t * room_t);
-      const bool shear = (room_s <= 0) | (ft2 >= room_s * room_s);
+      bool tension, shear;  // at the plain strengths (bond_kernel.h)
+      break_test(sigma_c[k], tau_c[k], Fn, Mn, Mtx * Mtx + Mty * Mty + Mtz * Mtz,
+                 Ftx * Ftx + Fty * Fty + Ftz * Ftz, inv_A[k], r_over_I[k], r_over_J[k],
+                 tension, shear);
       broken[k] = (tension | shear) ? 1.0 : 0.0;
     }
     double Fx = Fn * nx + Ftx, Fy = Fn * ny + Fty, Fz = Fn * nz + Ftz;

@@ -9,6 +9,7 @@
 #ifndef RICECAL_BOND_BOND_KERNEL_H
 #define RICECAL_BOND_BOND_KERNEL_H
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -51,6 +52,23 @@ struct BondTable {
     return c < N_ROW_COL ? col[c].data() : block.data() + (c - N_ROW_COL) * kBlock;
   }
 };
+
+// The break test without square roots: tension (sigma >= sigma_c) and shear (tau >= tau_c)
+// of a bond with normal force Fn, twist Mn, |Mt|^2 = mt_sq and |Ft|^2 = ft_sq.  Bitwise | on
+// purpose (no branches, so the kernel's loop vectorises).  The kernel and BondModel's
+// re-test at raised strengths share it, so both make the same decision on the same numbers.
+inline __attribute__((always_inline)) void break_test(double sigma_c, double tau_c, double Fn,
+                                                      double Mn, double mt_sq, double ft_sq,
+                                                      double inv_A, double r_over_I,
+                                                      double r_over_J, bool &tension,
+                                                      bool &shear) {
+  const double room_t = sigma_c + Fn * inv_A;
+  const double room_s = tau_c - std::fabs(Mn) * r_over_J;
+  const double mt2 = mt_sq * r_over_I * r_over_I;
+  const double ft2 = ft_sq * inv_A * inv_A;
+  tension = (room_t <= 0) | (mt2 >= room_t * room_t);
+  shear = (room_s <= 0) | (ft2 >= room_s * room_s);
+}
 
 // One pass of the kernel over rows [start, start + n), n <= kBlock, results in rows [0, n) of
 // the result columns; x, v, w: contiguous 3-column atom arrays (atom->x[0], atom->v[0],

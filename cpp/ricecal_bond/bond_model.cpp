@@ -87,18 +87,13 @@ void scatter(BondTable &tab, size_t start, size_t m, double *__restrict f, doubl
   }
 }
 
-// The kernel's break test on row r's stored state, with both strengths times dif.
-void break_test(BondTable &t, size_t r, double dif, bool &tension, bool &shear) {
-  const double inv_A = t[C_INV_A][r], r_over_I = t[C_R_OVER_I][r];
-  const double Fn = t[C_FN][r], Mn = t[C_MN][r];
+// The kernel's break test (bond_kernel.h) on row r's stored state, strengths times dif.
+void row_break_test(BondTable &t, size_t r, double dif, bool &tension, bool &shear) {
   const double Ftx = t[C_FTX][r], Fty = t[C_FTY][r], Ftz = t[C_FTZ][r];
   const double Mtx = t[C_MTX][r], Mty = t[C_MTY][r], Mtz = t[C_MTZ][r];
-  const double room_t = t[C_SIGMA_C][r] * dif + Fn * inv_A;
-  const double room_s = t[C_TAU_C][r] * dif - std::fabs(Mn) * t[C_R_OVER_J][r];
-  const double mt2 = (Mtx * Mtx + Mty * Mty + Mtz * Mtz) * r_over_I * r_over_I;
-  const double ft2 = (Ftx * Ftx + Fty * Fty + Ftz * Ftz) * inv_A * inv_A;
-  tension = room_t <= 0 || mt2 >= room_t * room_t;
-  shear = room_s <= 0 || ft2 >= room_s * room_s;
+  break_test(t[C_SIGMA_C][r] * dif, t[C_TAU_C][r] * dif, t[C_FN][r], t[C_MN][r],
+             Mtx * Mtx + Mty * Mty + Mtz * Mtz, Ftx * Ftx + Fty * Fty + Ftz * Ftz,
+             t[C_INV_A][r], t[C_R_OVER_I][r], t[C_R_OVER_J][r], tension, shear);
 }
 
 }  // namespace
@@ -379,7 +374,7 @@ bool BondModel::still_breaks(size_t r, double ratio) {
   t[C_DIF][r] = dif;
   if (dif == 1.0) return true;
   bool tension = false, shear = false;
-  break_test(t, r, dif, tension, shear);
+  row_break_test(t, r, dif, tension, shear);
   return tension || shear;
 }
 
@@ -394,7 +389,7 @@ void BondModel::record_breaks(long step, double time, std::vector<BreakEvent> &b
     // the test again, on the same numbers, to name the mode
     bool tension = false, shear = false;
     const double dif = table_[C_DIF][r];
-    break_test(table_, r, dif, tension, shear);
+    row_break_test(table_, r, dif, tension, shear);
     const char *mode = tension && shear ? "tension+shear" : (tension ? "tension" : "shear");
     breaks.push_back(BreakEvent{step, time, b.id1, b.id2, b.type, b.sigma, b.tau, dif, mode});
     event_bond_.push_back(table_.bond[r]);
