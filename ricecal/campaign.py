@@ -17,7 +17,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from ricecal.atomic import write_csv_atomic, write_json_atomic
-from ricecal.engine import resolve_engine
+from ricecal.engine import Engine, resolve_engine
 from ricecal.errors import RicecalError
 from ricecal.executors import open_executor
 from ricecal.physical.base import PhysicalTest
@@ -102,7 +102,8 @@ def execute_table(
     start = time.perf_counter()
     out_dir = Path(out_dir).resolve()
     runs_dir = Path(runs_dir).resolve() if runs_dir else out_dir / "runs"
-    engine = resolve_engine(test.engine)
+    engines: dict[str, Engine] = {}
+    engine_for = getattr(test, "engine_for", None)
     parameters = test.parameters()
     ledger = table.copy()
     ledger["run_hash"], ledger["run_dir"] = "", ""
@@ -112,7 +113,10 @@ def execute_table(
     for index, row in zip(ledger.index, table.to_dict("records"), strict=True):
         values = run_values(row, parameters)
         deck = render_deck(test.template, values, parameters)
-        prepared = stage_run(runs_dir, test, values, deck, engine)
+        kind = engine_for(values) if engine_for else test.engine
+        if kind not in engines:
+            engines[kind] = resolve_engine(kind)
+        prepared = stage_run(runs_dir, test, values, deck, engines[kind])
         ledger.loc[index, ["run_hash", "run_dir"]] = [prepared.run_hash, str(prepared.run_dir)]
         by_hash.setdefault(prepared.run_hash, (prepared, []))[1].append(index)
         if prepared.cached:
@@ -127,10 +131,9 @@ def execute_table(
     if dry_run:
         return CampaignResult(ledger, out_dir, time.perf_counter() - start, 0.0, 0, cached)
     engine_wall = 0.0
-    command = engine.command()
     with open_executor(workers, scheduler) as executor:
         futures = {
-            executor.submit(execute_run, str(p.run_dir), command, settings.timeout_s,
+            executor.submit(execute_run, str(p.run_dir), p.engine.command(), settings.timeout_s,
                             settings.retries, settings.timestep_warning): (p, rows)
             for p, rows in pending
         }

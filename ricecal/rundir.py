@@ -40,6 +40,7 @@ class PreparedRun:
     run_hash: str
     run_dir: Path
     cached: bool
+    engine: Engine
     failure: dict | None = None
 
     @property
@@ -90,17 +91,17 @@ def stage_run(
         final = runs_dir / run_hash
         if read_result(final) is not None:
             shutil.rmtree(staging)
-            return PreparedRun(run_hash, final, cached=True)
+            return PreparedRun(run_hash, final, True, engine)
         failure = read_failure(final)
         if failure is not None and failure.get("status") == "parse_error":
             shutil.rmtree(staging)
-            return PreparedRun(run_hash, final, cached=False, failure=failure)
+            return PreparedRun(run_hash, final, False, engine, failure)
         record = {"params": dict(params), "engine": engine.identity}
         write_json_atomic(staging / PARAMS_NAME, record)
         if final.exists():
             shutil.rmtree(final)
         staging.rename(final)
-        return PreparedRun(run_hash, final, cached=False)
+        return PreparedRun(run_hash, final, False, engine)
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -353,3 +354,54 @@ def test_a_spec_may_not_set_a_floor_value_a_plexiglass_floor_ignores(tmp_path) -
         plan_runs(load_spec(spec), StackingTest())
     spec.write_text(spec.read_text().replace("wall", "own"))
     assert len(plan_runs(load_spec(spec), StackingTest())) == 2
+
+
+def test_edem_rolling_moves_seed_seed_rolling_to_the_bond_driver(tmp_path) -> None:
+    """rolling_model edem: LIGGGHTS' seed-seed coefficient is 0 and the driver gets EDEM's
+    coefficient (unscaled: it measures each contact's lever itself) and the seed-seed E*;
+    the walls keep LIGGGHTS' epsd2 with the lever-scaled coefficient; the run needs the
+    bond engine. Other models stay on LIGGGHTS with byte-identical decks."""
+    values = SMALL | {"rr_seed_seed": 0.15, "rr_seed_wall": 0.2, "rolling_lever": "body",
+                      "seed_poisson": 0.25, "rolling_cap": 0.3}
+    test = StackingTest()
+    test.prepare(values, tmp_path / "body")
+    test.prepare(values | {"rolling_model": "edem"}, tmp_path / "edem")
+    body = _setup_values(tmp_path / "body" / "setup.in")
+    edem = _setup_values(tmp_path / "edem" / "setup.in")
+    assert edem["rr_ss"] == 0.0 and edem["rr_sw"] == body["rr_sw"]
+    assert edem["ricecal_body_rolling"] == 0.15
+    e_seed = 2 * 2.16e6 * 1.25
+    assert edem["ricecal_body_rolling_estar"] == pytest.approx(e_seed / (2 * (1 - 0.25**2)))
+    assert edem["ricecal_body_rolling_cap"] == 0.3
+    assert "ricecal_body_rolling" not in (tmp_path / "body" / "setup.in").read_text()
+    defaults = {k: p.default for k, p in PARAMETERS.items()}
+    deck = render_deck(test.template, defaults | {"rolling_model": "edem"}, PARAMETERS)
+    plain = render_deck(test.template, defaults, PARAMETERS)
+    assert "rolling_friction edem" not in deck
+    assert deck.count("rolling_friction epsd2") == 2  # pair and walls
+    assert deck.replace("fix rollext all external pf/callback 1 1\n", "") == plain
+    assert (test.engine_for(defaults | {"rolling_model": "edem"}),
+            test.engine_for(defaults)) == ("bond", "liggghts")
+
+
+def test_an_edem_rolling_campaign_runs_on_the_bond_engine(tmp_path, cli) -> None:
+    """A real 60-seed pile with EDEM rolling: the campaign picks the bond driver, the driver
+    applies the torque at the seed-seed contacts, and the pile settles and is measured."""
+    import pandas as pd
+
+    fixed = ", ".join(f"{k}: {v}" for k, v in SMALL.items())
+    spec = tmp_path / "edem.yaml"
+    spec.write_text(f"name: edem\ntest: stacking\nfixed: {{{fixed}, rolling_model: edem, "
+                    "rolling_lever: body}\nfactors:\n  rr_seed_seed: {low: 0.05, high: 0.2}\n"
+                    "design: {type: points, points: [{rr_seed_seed: 0.15}]}\n")
+    done = cli("run", str(spec), "--out", str(tmp_path / "out"), "--no-progress")
+    assert done.returncode == 0, done.stderr
+    row = pd.read_csv(tmp_path / "out" / "ledger.csv").iloc[0]
+    assert row["status"] == "ok" and row["seeds_missing"] == 0 and row["spheres_lost"] == 0
+    assert 10.0 < row["angle_deg"] <= 90.0
+    run = Path(row["run_dir"])
+    assert json.loads((run / "params.json").read_text())["engine"].startswith("ricecal-bond")
+    summary = next(line for line in (run / "stdout.txt").read_text().splitlines()
+                   if line.startswith("ricecal_body_rolling:"))
+    contacts = int(summary.split()[1])
+    assert contacts > 1000

@@ -3,6 +3,7 @@
 #include "driver.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iomanip>
@@ -50,6 +51,18 @@ std::string deck_var(LAMMPS_NS::LAMMPS *lmp, const char *name) {
   return v ? std::string(v) : std::string();
 }
 
+// A deck variable that must hold a positive finite number.
+double positive_var(LAMMPS_NS::LAMMPS *lmp, const char *name) {
+  const std::string s = deck_var(lmp, name);
+  if (s.empty()) throw BondError(std::string("variable ") + name + ": not defined");
+  char *end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0' || errno == ERANGE || !(v > 0) || std::isinf(v))
+    throw BondError(std::string("variable ") + name + ": not a positive number: '" + s + "'");
+  return v;
+}
+
 std::ofstream open_out(const std::string &path) {
   std::ofstream out(path.c_str(), std::ios::out | std::ios::trunc);
   if (!out) throw BondError(path + ": cannot open for writing");
@@ -86,6 +99,20 @@ void Driver::resolve_options() {
   }
   if (opt_.state_every == 0) opt_.state_every = 100;
   if (opt_.breaks.empty()) opt_.breaks = "bond_breaks.csv";
+  resolve_body_rolling();
+}
+
+// EDEM rolling friction between bodies: on when the deck defines ricecal_body_rolling (mu_r);
+// ricecal_body_rolling_estar is then the effective modulus of a body-body contact.
+void Driver::resolve_body_rolling() {
+  if (deck_var(lmp_, "ricecal_body_rolling").empty()) return;
+  double cap = 1.0;
+  if (!deck_var(lmp_, "ricecal_body_rolling_cap").empty()) {
+    cap = positive_var(lmp_, "ricecal_body_rolling_cap");
+    if (cap > 1.0) throw BondError("variable ricecal_body_rolling_cap: above 1");
+  }
+  rolling_.reset(new BodyRolling(positive_var(lmp_, "ricecal_body_rolling"),
+                                 positive_var(lmp_, "ricecal_body_rolling_estar"), cap));
 }
 
 void Driver::before_run() {
@@ -142,6 +169,7 @@ void Driver::before_run() {
   // with no group bit the fix skips that pass over all atoms, and fexternal is never read.
   fix_->groupbit = 0;
   model_.invalidate();  // the deck may have changed atoms between runs
+  if (rolling_) rolling_->invalidate();  // or, after a "clear", every fix
 }
 
 void Driver::after_run() {
@@ -151,6 +179,13 @@ void Driver::after_run() {
 }
 
 void Driver::finish() {
+  if (rolling_ && lmp_->comm->me == 0) {
+    const BodyRollingTotals &t = rolling_->totals();
+    std::printf("ricecal_body_rolling: %lld body contacts, mean torque %.6g N m, %lld of %lld "
+                "body torques at the cap, %lld contact ends of bodies not yet mapped\n",
+                t.contacts, t.contacts ? t.torque_sum / (2.0 * t.contacts) : 0.0, t.capped,
+                t.torqued, t.unmapped);
+  }
   if (breaks_out_.is_open()) breaks_out_.close();
   if (state_out_.is_open()) state_out_.close();
 }
@@ -174,6 +209,7 @@ void Driver::on_force(long step) {
   pending_.clear();
   model_.apply(atom, update->dt, integrate, step, time, pending_,
                static_cast<long long>(lmp_->neighbor->ncalls));
+  if (rolling_) rolling_->apply(lmp_);
   for (const BreakEvent &e : pending_)
     breaks_out_ << e.step << "," << e.time << "," << e.id1 << "," << e.id2 << "," << e.type << ","
                 << e.sigma << "," << e.tau << "," << e.strength_factor << "," << e.mode << "\n";

@@ -3,11 +3,13 @@
 #define RICECAL_BOND_DRIVER_H
 
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bond_file.h"
 #include "bond_model.h"
+#include "body_rolling.h"
 #include "lmptype.h"
 
 namespace LAMMPS_NS {
@@ -36,6 +38,7 @@ class Driver {
                        double **fext);
   void on_force(long step);
   void resolve_options();
+  void resolve_body_rolling();
   void write_state(long step, double time);
   void write_forces();
 
@@ -50,6 +53,7 @@ class Driver {
   long last_step_ = -1, last_state_step_ = -1;
   std::ofstream breaks_out_, state_out_;
   std::vector<BreakEvent> pending_;
+  std::unique_ptr<BodyRolling> rolling_;  // set by the deck variable ricecal_body_rolling
 };
 
 }  // namespace ricecal

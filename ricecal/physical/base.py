@@ -49,7 +49,9 @@ class PhysicalTest(Protocol):
     Optional members: ``report_artifacts(run_dir, dest, target)`` (figures for a report),
     ``censored_flag`` (a response that is 1 when the main response is a convention, not a
     measurement; such runs stay out of scatter estimates) and ``unused(params)`` (the
-    parameters the deck ignores for those values, each with why; a spec may not set them).
+    parameters the deck ignores for those values, each with why; a spec may not set them)
+    and ``engine_for(params)`` (the engine of one run, when it depends on its values; else
+    ``engine`` runs every run).
     """
 
     name: str

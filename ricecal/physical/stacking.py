@@ -73,7 +73,16 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
        doc="own: the floor's contacts take e/mu/rr_seed_floor; wall: the floor is the walls' "
            "plexiglass (the paper's topless plexiglass box), its contacts take the seed-wall "
            "values and the *_seed_floor ones are unused (docs/stacking.md round P)"),
-    _P("rolling_model", "epsd2", choices=("epsd2", "cdt", "epsd")),
+    _P("rolling_model", "epsd2", choices=("epsd2", "cdt", "epsd", "edem"),
+       doc="LIGGGHTS' rolling model, against the contacting spheres' relative spin; edem: "
+           "seed-seed rolling is EDEM's standard model (torque rr_seed_seed F_n R_i against "
+           "each seed's own spin, R_i the contact to centre-of-mass distance), applied by the "
+           "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md round W)"),
+    _P("rolling_cap", 0.25, 0.01, 1.0,
+       doc="edem only: largest share of a seed's spin along its axis the rolling torque may "
+           "remove in one step (1: stop it in one step); a regularisation, without which the "
+           "constant torque reverses a slow spin every step and blows the bed up "
+           "(docs/stacking.md round X)"),
     _P("rolling_lever", "sphere", choices=("sphere", "body"),
        doc="sphere: rr_* are LIGGGHTS coefficients (lever = the spheres' effective radius); "
            "body: rr_* are EDEM coefficients (lever = contact to centre of mass), converted "
@@ -242,6 +251,17 @@ def plan(params: Mapping[str, Value]) -> StackingPlan:
                         rolling_factors(seeds, counts, str(v["rolling_lever"])), classes)
 
 
+def body_rolling(v: Mapping[str, Value], p: StackingPlan) -> dict[str, float]:
+    """Deck variables of EDEM seed-seed rolling (``rolling_model: edem``; else none): the
+    coefficient and the effective modulus E* = E / (2 (1 - nu^2)) of a seed-seed contact."""
+    if v["rolling_model"] != "edem" or float(v["rr_seed_seed"]) == 0.0:
+        return {}
+    nu = float(v["seed_poisson"])
+    return {"ricecal_body_rolling": float(v["rr_seed_seed"]),
+            "ricecal_body_rolling_estar": p.youngs_seed / (2.0 * (1.0 - nu * nu)),
+            "ricecal_body_rolling_cap": float(v["rolling_cap"])}
+
+
 def _steps(seconds: float, dt: float) -> int:
     return max(1, math.ceil(seconds / dt))
 
@@ -269,7 +289,8 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
         "zlo": -margin, "zhi": 2 * b.wall_height + 0.02,
         "skin": float(v["neighbor_skin"]),
         "E_seed": p.youngs_seed, "E_wall": p.youngs_wall,
-        "rr_ss": float(v["rr_seed_seed"]) * p.rolling_factors[0],
+        "rr_ss": 0.0 if v["rolling_model"] == "edem"
+        else float(v["rr_seed_seed"]) * p.rolling_factors[0],
         "rr_sw": float(v["rr_seed_wall"]) * p.rolling_factors[1],
         "rr_sf": rr_floor * p.rolling_factors[1],
         "e_sf": e_floor, "mu_sf": mu_floor,
@@ -290,6 +311,7 @@ def setup_text(params: Mapping[str, Value], p: StackingPlan, attempt: int = 1) -
         "pile_xmax": b.length + float(v["seed_length"]),
         "thermo_every": check,
         "dump_every": _steps(float(v["dump_interval"]), dt),
+        **body_rolling(v, p),
     }
     return variable_lines("ricecal.physical.stacking", rows, digits=9)
 
@@ -333,6 +355,10 @@ class StackingTest:
 
     def unused(self, params: Mapping[str, Value]) -> dict[str, str]:
         return unused_parameters(params)
+
+    def engine_for(self, params: Mapping[str, Value]) -> Engine:
+        """EDEM rolling needs the ricecal-bond driver; everything else runs in LIGGGHTS."""
+        return "bond" if _values(params)["rolling_model"] == "edem" else "liggghts"
 
     def prepare(self, params: Mapping[str, Value], run_dir: Path) -> None:
         run_dir = Path(run_dir)

@@ -1,0 +1,145 @@
+#include "body_rolling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "errors.h"
+#include "fix_multisphere.h"
+#include "force.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "neigh_list.h"
+#include "pair.h"
+#include "update.h"
+
+namespace ricecal {
+
+namespace {
+
+typedef LAMMPS_NS::VectorContainer<double, 3> Vectors;
+
+// A per-body property by the name Multisphere registers it under (principal moments
+// "inertia", principal axes "ex_space", "ey_space", "ez_space" in the world frame).
+Vectors &body_property(LAMMPS_NS::Multisphere &bodies, const char *name) {
+  Vectors *v = bodies.prop().getElementProperty<Vectors>(name);
+  if (!v) throw BondError(std::string("ricecal_body_rolling: multisphere has no '") + name + "'");
+  return *v;
+}
+
+LAMMPS_NS::FixMultisphere *find_multisphere(LAMMPS_NS::Modify *modify) {
+  for (int k = 0; k < modify->nfix; ++k) {
+    const char *style = modify->fix[k]->style;
+    if (std::strncmp(style, "multisphere", 11) == 0 && (style[11] == '\0' || style[11] == '/'))
+      return static_cast<LAMMPS_NS::FixMultisphere *>(modify->fix[k]);
+  }
+  throw BondError("ricecal_body_rolling: the deck has no 'fix multisphere'");
+}
+
+double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+double distance(const double *a, const double *b) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return std::sqrt(dot(d, d));
+}
+
+}  // namespace
+
+void BodyRolling::apply(LAMMPS_NS::LAMMPS *lmp) {
+  if (!ms_) ms_ = find_multisphere(lmp->modify);
+  const int nbody = ms_->data().n_body();
+  torque_.assign(nbody, 0.0);
+  atom_.assign(nbody, -1);
+  add_contacts(lmp);
+  apply_capped(lmp);
+}
+
+// Sums mu_r F_n R_i over every contact of each body with another body.
+void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
+  LAMMPS_NS::Pair *pair = lmp->force->pair;
+  if (!pair || !pair->list) throw BondError("ricecal_body_rolling: the deck has no pair style");
+  LAMMPS_NS::NeighList *list = pair->list;
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  double **x = atom->x;
+  const double *rad = atom->radius;
+  const int nlocal = atom->nlocal;
+  LAMMPS_NS::Multisphere &bodies = ms_->data();
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int bi = ms_->belongs_to(i);
+    if (bi < 0) continue;
+    const int *neigh = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neigh[jj] & NEIGHMASK;
+      const int bj = ms_->belongs_to(j);
+      if (bj < 0 || bj == bi) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dot(d, d), rsum = rad[i] + rad[j];
+      if (rsq >= rsum * rsum) continue;
+      if (j >= nlocal)  // a torque on a ghost would be lost (reverse comm is already done)
+        throw BondError("ricecal_body_rolling: contact across a periodic or processor "
+                        "boundary; the box must be non-periodic, on one process");
+      const double r = std::sqrt(rsq), overlap = rsum - r;
+      const double r_eff = rad[i] * rad[j] / rsum;
+      const double fn = 4.0 / 3.0 * e_star_ * std::sqrt(r_eff * overlap) * overlap;
+      // the contact point: on the line of centres, in the middle of the overlap
+      const double s = (rad[j] - 0.5 * overlap) / r;
+      const double c[3] = {x[j][0] + s * d[0], x[j][1] + s * d[1], x[j][2] + s * d[2]};
+      const int ends[2] = {i, j}, tags[2] = {bi, bj};
+      for (int e = 0; e < 2; ++e) {
+        // a body inserted in this step is not in the body map until the next neighbour
+        // list build: it gets its first rolling torque then
+        const int ib = tags[e] <= bodies.tag_max_body() ? bodies.map(tags[e]) : -1;
+        if (ib < 0) {
+          ++totals_.unmapped;
+          continue;
+        }
+        double xcm[3];
+        bodies.xcm(xcm, ib);
+        const double torque = mu_r_ * fn * distance(c, xcm);
+        torque_[ib] += torque;
+        atom_[ib] = ends[e];
+        totals_.torque_sum += torque;
+      }
+      ++totals_.contacts;
+    }
+  }
+}
+
+// Applies each body's summed torque against its spin, capped as the header explains.
+void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
+  LAMMPS_NS::Multisphere &bodies = ms_->data();
+  Vectors &inertia = body_property(bodies, "inertia"), &ex = body_property(bodies, "ex_space"),
+          &ey = body_property(bodies, "ey_space"), &ez = body_property(bodies, "ez_space");
+  double **t = lmp->atom->torque;
+  const double dt = lmp->update->dt;
+  for (size_t ib = 0; ib < torque_.size(); ++ib) {
+    if (atom_[ib] < 0) continue;
+    double w[3];
+    bodies.omega(w, static_cast<int>(ib));
+    const double spin = std::sqrt(dot(w, w));
+    if (!(spin > 0.0)) continue;  // no spin, no direction: EDEM applies no torque
+    const double u[3] = {w[0] / spin, w[1] / spin, w[2] / spin};
+    const double *moments = inertia(static_cast<int>(ib));
+    const double *axes[3] = {ex(static_cast<int>(ib)), ey(static_cast<int>(ib)),
+                             ez(static_cast<int>(ib))};
+    double compliance = 0.0;  // u . I^-1 . u in the world frame
+    for (int k = 0; k < 3; ++k) {
+      if (moments[k] > 0.0) compliance += dot(u, axes[k]) * dot(u, axes[k]) / moments[k];
+    }
+    double torque = torque_[ib];
+    ++totals_.torqued;
+    if (compliance > 0.0 && torque * dt * compliance > cap_ * spin) {
+      torque = cap_ * spin / (dt * compliance);
+      ++totals_.capped;
+    }
+    const int a = atom_[ib];
+    t[a][0] -= torque * u[0];
+    t[a][1] -= torque * u[1];
+    t[a][2] -= torque * u[2];
+  }
+}
+
+}  // namespace ricecal
