@@ -92,7 +92,7 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
         // a body inserted in this step is not in the body map until the next neighbour
         // list build: it gets its first rolling torque then
         const int ib = tags[e] <= bodies.tag_max_body() ? bodies.map(tags[e]) : -1;
-        if (ib < 0) {
+        if (ib < 0 || bodies.tag(ib) != tags[e]) {
           ++totals_.unmapped;
           continue;
         }
