@@ -62,3 +62,14 @@ def test_stiff_chain_is_the_default_chain_at_table1_over_10() -> None:
     assert stiff["quick"] == {**default["quick"], "seed_shear_modulus": 2.16e6,
                               "wall_shear_modulus": 4.7e6}
     assert changed == {"name", "output", "fixed", "quick", "verify"}
+
+
+def test_edem_chain_is_the_default_chain_with_edem_rolling() -> None:
+    """experiments/friction-edem.yaml changes only the rolling model, its name and its
+    output folder; its runs go to the bond engine."""
+    default, edem, changed = _derived("friction-edem.yaml")
+    assert edem["fixed"] == {**default["fixed"], "rolling_model": "edem"}
+    assert changed == {"name", "output", "fixed"}
+    test = make_named_test("stacking")
+    assert test.engine_for(edem["fixed"]) == "bond"
+    assert test.engine_for(default["fixed"]) == "liggghts"
