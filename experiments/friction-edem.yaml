@@ -4,8 +4,8 @@
 # docs/stacking.md rounds W and X). Every LIGGGHTS rolling model brakes the relative spin of
 # the two spheres instead, and with it the default chain's piles plateau near 38 deg
 # (round S). Walls and floor keep LIGGGHTS' epsd2 with EDEM's lever, as in the default.
-# rolling_cap 0.1 (the deck default): the share of a seed's spin the torque may remove in
-# one step; larger caps blew up more beds (round X).
+# The torque may stop a seed's spin in one step but never reverse any component of it in the
+# seed's principal frame (rolling_cap 1, the deck default; round X).
 # Run: .venv/bin/ricecal calibrate experiments/friction-edem.yaml
 extends: friction.yaml
 name: friction_edem

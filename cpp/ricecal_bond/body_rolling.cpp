@@ -111,8 +111,7 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
 // Applies each body's summed torque against its spin, capped as the header explains.
 void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
   LAMMPS_NS::Multisphere &bodies = ms_->data();
-  Vectors &inertia = body_property(bodies, "inertia"), &ex = body_property(bodies, "ex_space"),
-          &ey = body_property(bodies, "ey_space"), &ez = body_property(bodies, "ez_space");
+  Vectors &inertia = body_property(bodies, "inertia");
   double **t = lmp->atom->torque;
   const double dt = lmp->update->dt;
   for (size_t ib = 0; ib < torque_.size(); ++ib) {
@@ -123,16 +122,15 @@ void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
     if (!(spin > 0.0)) continue;  // no spin, no direction: EDEM applies no torque
     const double u[3] = {w[0] / spin, w[1] / spin, w[2] / spin};
     const double *moments = inertia(static_cast<int>(ib));
-    const double *axes[3] = {ex(static_cast<int>(ib)), ey(static_cast<int>(ib)),
-                             ez(static_cast<int>(ib))};
-    double compliance = 0.0;  // u . I^-1 . u in the world frame
-    for (int k = 0; k < 3; ++k) {
-      if (moments[k] > 0.0) compliance += dot(u, axes[k]) * dot(u, axes[k]) / moments[k];
-    }
+    double smallest = 0.0;  // the smallest principal moment (the seed's long axis)
+    for (int k = 0; k < 3; ++k)
+      if (moments[k] > 0.0 && (smallest == 0.0 || moments[k] < smallest)) smallest = moments[k];
     double torque = torque_[ib];
     ++totals_.torqued;
-    if (compliance > 0.0 && torque * dt * compliance > cap_ * spin) {
-      torque = cap_ * spin / (dt * compliance);
+    // -T u changes the spin's component on principal axis k by -T dt u_k / I_k: at most
+    // cap times that component itself on every axis when T <= cap |w| I_min / dt
+    if (smallest > 0.0 && torque * dt > cap_ * spin * smallest) {
+      torque = cap_ * spin * smallest / dt;
       ++totals_.capped;
     }
     const int a = atom_[ib];

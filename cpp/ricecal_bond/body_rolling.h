@@ -4,13 +4,14 @@
 // F_n: the elastic Hertz normal force of the sphere pair, 4/3 E* sqrt(R* d) d; R_i: the
 // distance from the contact point to body i's centre of mass.
 //
-// A body's summed rolling torque T is capped at |w| / (dt  w^ . I^-1 . w^): the torque that
-// stops the spin along w^ in one step. A constant-magnitude torque is otherwise a bang-bang
-// control on a slowly spinning body: it reverses the spin every step, and on a slender seed
-// (small inertia about its long axis) the flipping spin pumps energy into the contacts until
-// the bed blows up. Below the cap the step removes kinetic energy (dKE = -T dt |w| +
-// T^2 dt^2 w^.I^-1.w^ / 2 < 0); at it, a body held by a torque smaller than the rolling
-// resistance stays at rest, which is what rolling resistance means (docs/stacking.md).
+// A body's summed rolling torque T is capped at cap |w| I_min / dt (I_min: its smallest
+// principal moment, about a seed's long axis). In the body's principal frame the torque -T u
+// changes the spin's component on axis k by -T dt u_k / I_k, so under the cap no component
+// reverses (with cap <= 1) and every step removes kinetic energy. Without it the constant
+// torque reverses slow spins every step, and on a slender seed (I_min 12x below the other
+// moments) the long-axis component of a mostly transverse spin is multiplied by about
+// 1 - 12 T dt / (I |w|) each step: the spin explodes, and so did half of the beds. Above the
+// cap (|w| > T dt / I_min, about 1 rad/s in the stacking beds) the torque is EDEM's.
 //
 // Applied from the fix external callback; fix multisphere sums it into the bodies in the same
 // step (post_force comes before final_integrate).
@@ -37,7 +38,7 @@ struct BodyRollingTotals {
 class BodyRolling {
  public:
   // mu_r > 0 (EDEM rolling coefficient), e_star > 0 (effective modulus of the pair, Pa).
-  // cap: the fraction of the one-step stopping torque a body may receive (0 < cap <= 1).
+  // cap: the share of each principal spin component one step may remove (0 < cap <= 1).
   BodyRolling(double mu_r, double e_star, double cap)
       : mu_r_(mu_r), e_star_(e_star), cap_(cap) {}
   // Adds the rolling torque of every current contact to atom->torque.

@@ -78,11 +78,10 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
            "seed-seed rolling is EDEM's standard model (torque rr_seed_seed F_n R_i against "
            "each seed's own spin, R_i the contact to centre-of-mass distance), applied by the "
            "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md round W)"),
-    _P("rolling_cap", 0.1, 0.01, 1.0,
-       doc="edem only: largest share of a seed's spin along its axis the rolling torque may "
-           "remove in one step (1: stop it in one step); a regularisation, without which the "
-           "constant torque reverses a slow spin every step and blows the bed up "
-           "(docs/stacking.md round X)"),
+    _P("rolling_cap", 1.0, 0.01, 1.0,
+       doc="edem only: largest share of each component of a seed's spin (in its principal "
+           "frame) the rolling torque may remove in one step; 1: it may stop the spin but "
+           "never reverse it (docs/stacking.md round X)"),
     _P("rolling_lever", "sphere", choices=("sphere", "body"),
        doc="sphere: rr_* are LIGGGHTS coefficients (lever = the spheres' effective radius); "
            "body: rr_* are EDEM coefficients (lever = contact to centre of mass), converted "

@@ -35,7 +35,7 @@ X_B = 4 * R_SPHERE - OVERLAP  # B's centre of mass
 
 
 def _run(tmp_path: Path, name: str, *, w0a: float, w0b: float, steps: int,
-         mu_r: float | None = 0.01, rr_liggghts: float = 0.0,
+         mu_r: float | None = 0.01, rr_liggghts: float = 0.0, w0ay: float = 0.0,
          extra: dict | None = None) -> np.ndarray:
     """Run the two-dumbbell deck; rows of (t, wA, wA', wB, x of A's right sphere, x of B's
     left sphere, wA_y, wA_z) every 200 steps of 5e-4 s."""
@@ -43,7 +43,7 @@ def _run(tmp_path: Path, name: str, *, w0a: float, w0b: float, steps: int,
     folder.mkdir()
     for f in ("edem_rolling.in", "dumbbell.txt"):
         shutil.copy(DECKS / f, folder / f)
-    variables: dict = {"w0a": w0a, "w0b": w0b, "F": F, "xb_lo": X_B - 3e-4,
+    variables: dict = {"w0a": w0a, "w0ay": w0ay, "w0b": w0b, "F": F, "xb_lo": X_B - 3e-4,
                        "xb_hi": X_B + 3e-4, "rr_liggghts": rr_liggghts, "steps": steps,
                        "dt": 5e-4, "every": 200}
     if mu_r is not None:
@@ -100,6 +100,24 @@ def test_a_body_at_rest_gets_no_torque_and_a_spin_stops_without_reversing(tmp_pa
     assert rows[:, 1].min() > -1e-4 * 0.05
 
 
+def test_a_mostly_transverse_spin_stops_without_its_long_axis_part_growing(tmp_path):
+    """A spins mostly about y (moment 3.5x its long-axis moment) with a small part about x.
+    The torque along -w^ brakes both parts; capped per principal axis, no part grows:
+    |w_x| never exceeds its start, and |w| falls steadily to rest."""
+    w_x, w_y = 1e-4, 1e-3  # slow: A turns by 1e-4 rad before it stops, the contact holds
+    rows = _run(tmp_path, "tilted", w0a=w_x, w0ay=w_y, w0b=0.0, steps=1200,
+                extra={"every": 20})
+    assert rows[0, 6] == pytest.approx(w_y, rel=0.05)
+    assert np.max(np.abs(rows[:, 1])) <= w_x * (1 + 1e-9)
+    spin = np.hypot(rows[:, 1], np.hypot(rows[:, 6], rows[:, 7]))
+    braking = spin > 0.01 * w_y
+    assert braking[:5].all() and not braking[-5:].any()
+    assert np.all(np.diff(spin[braking]) < 0)  # the stop takes about 0.23 s
+    # at rest A only creeps under the small torque of its tilted contact, which the capped
+    # torque can resist only down to a spin of about that torque x dt / I_min (~1e-7 rad/s)
+    assert spin[~braking][2:].max() < 1e-4 * w_y
+
+
 @pytest.mark.parametrize(("variables", "message"), [
     ({"ricecal_body_rolling": "abc", "ricecal_body_rolling_estar": E_STAR},
      "variable ricecal_body_rolling: not a positive number: 'abc'"),
@@ -114,7 +132,7 @@ def test_bad_rolling_variables_end_the_run_with_one_line(tmp_path, driver, varia
         shutil.copy(DECKS / f, tmp_path / f)
     cmd = [str(driver), "-in", "edem_rolling.in", "-log", "log.liggghts", "-echo", "none",
            "-screen", "screen.txt"]
-    base = {"w0a": 0.05, "w0b": 0.0, "F": F, "xb_lo": X_B - 3e-4, "xb_hi": X_B + 3e-4,
+    base = {"w0a": 0.05, "w0ay": 0.0, "w0b": 0.0, "F": F, "xb_lo": X_B - 3e-4, "xb_hi": X_B + 3e-4,
             "rr_liggghts": 0.0, "steps": 10, "dt": 5e-4, "every": 5}
     for name, value in (base | variables).items():
         cmd += ["-var", name, str(value)]
