@@ -7,6 +7,7 @@ extends: friction.yaml
 name: friction_paper_size
 output: results/friction-paper-size
 fixed:
+  rolling_model: epsd2   # as measured in round T (before the chain moved to edem)
   n_seeds: 1000         # the paper's count; the box is sized to it
 verify:
   replicates: 6    # 1000-seed piles scatter by ~4 deg (SD, round R): 6 give ~1.6 deg of standard error

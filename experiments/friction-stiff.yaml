@@ -8,6 +8,7 @@ extends: friction.yaml
 name: friction_stiff
 output: results/friction-stiff
 fixed:
+  rolling_model: epsd2   # as measured in round T (before the chain moved to edem)
   seed_shear_modulus: 1.08e7
   wall_shear_modulus: 2.35e7
 quick:          # the smoke test stays at the default's stiffness (5-minute budget)

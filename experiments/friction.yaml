@@ -10,8 +10,12 @@ output: results/friction
 # Model defaults (ricecal/physical/stacking.py; the study in docs/stacking.md): 600 seeds,
 # G = 2.16e6 Pa (Table 1 / 50, for a 4.5x longer time step), Table 1 contact values, baffle
 # lifted at 1 m/s, stop when KE is low and no sphere moves > 1 cm/s. This chain uses EDEM's
-# rolling-friction lever (contact point to centre of mass, docs/stacking.md round N), so
-# that rr_* are the paper's EDEM coefficients and compare with its 0.062. The floor is the
+# rolling friction, which the paper used: between seeds the torque rr_seed_seed F_n R against
+# each seed's own spin, R from the contact to the seed's centre of mass (rolling_model: edem,
+# applied by the ricecal-bond driver; docs/stacking.md rounds W, X); against walls LIGGGHTS'
+# epsd2 with EDEM's lever (round N). So rr_* are the paper's EDEM coefficients and compare
+# with its 0.062. (experiments/friction-epsd2.yaml: the same chain with LIGGGHTS' own
+# relative-spin model, the default until session 13.) The floor is the
 # box's own plexiglass bottom (the paper's topless plexiglass cube; Table 1 lists no other
 # geometry material), so it takes the seed-wall values (round P). The seed is one row of
 # 9 stations: the two-row seed (the exact 2.5 x 2.0 mm section) costs 2.2x as much per run
@@ -20,6 +24,7 @@ output: results/friction
 fixed:
   seed_rows: 1
   seed_spheres: 9        # 9 stations: 0.25 mm waists, ~35 % cheaper than 11 (round N)
+  rolling_model: edem    # EDEM's own-spin rolling torque (round X)
   rolling_lever: body
   floor_material: wall
 quick:          # smoke-test preset: a 2-seed-high bed, its angle means little (docs/stacking.md)

@@ -46,9 +46,9 @@ def _derived(name: str) -> tuple[dict, dict, set[str]]:
 
 def test_paper_size_chain_is_the_default_chain_at_1000_seeds() -> None:
     """experiments/friction-paper-size.yaml changes only the seed count, its verification
-    count, its name and its output folder."""
+    count, its name and its output folder (and keeps the rolling model it was run with)."""
     default, paper, changed = _derived("friction-paper-size.yaml")
-    assert paper["fixed"] == {**default["fixed"], "n_seeds": 1000}
+    assert paper["fixed"] == {**default["fixed"], "n_seeds": 1000, "rolling_model": "epsd2"}
     assert paper["verify"]["replicates"] == 6
     assert changed == {"name", "output", "fixed", "verify"}
 
@@ -58,18 +58,19 @@ def test_stiff_chain_is_the_default_chain_at_table1_over_10() -> None:
     verification count, the name and the output folder, nothing else."""
     default, stiff, changed = _derived("friction-stiff.yaml")
     assert stiff["fixed"] == {**default["fixed"], "seed_shear_modulus": 1.08e8 / 10,
-                              "wall_shear_modulus": 2.35e8 / 10}
+                              "wall_shear_modulus": 2.35e8 / 10, "rolling_model": "epsd2"}
     assert stiff["quick"] == {**default["quick"], "seed_shear_modulus": 2.16e6,
                               "wall_shear_modulus": 4.7e6}
     assert changed == {"name", "output", "fixed", "quick", "verify"}
 
 
-def test_edem_chain_is_the_default_chain_with_edem_rolling() -> None:
-    """experiments/friction-edem.yaml changes only the rolling model, its name and its
-    output folder; its runs go to the bond engine."""
-    default, edem, changed = _derived("friction-edem.yaml")
-    assert edem["fixed"] == {**default["fixed"], "rolling_model": "edem"}
+def test_epsd2_chain_is_the_default_chain_with_liggghts_rolling() -> None:
+    """experiments/friction-epsd2.yaml changes only the rolling model, its name and its
+    output folder; the default's runs go to the bond engine, its to LIGGGHTS."""
+    default, epsd2, changed = _derived("friction-epsd2.yaml")
+    assert default["fixed"]["rolling_model"] == "edem"
+    assert epsd2["fixed"] == {**default["fixed"], "rolling_model": "epsd2"}
     assert changed == {"name", "output", "fixed"}
     test = make_named_test("stacking")
-    assert test.engine_for(edem["fixed"]) == "bond"
-    assert test.engine_for(default["fixed"]) == "liggghts"
+    assert test.engine_for(default["fixed"]) == "bond"
+    assert test.engine_for(epsd2["fixed"]) == "liggghts"
