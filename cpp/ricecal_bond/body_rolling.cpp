@@ -1,6 +1,5 @@
 #include "body_rolling.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -14,6 +13,7 @@
 #include "neigh_list.h"
 #include "pair.h"
 #include "update.h"
+#include "vec3.h"
 
 namespace ricecal {
 
@@ -21,8 +21,8 @@ namespace {
 
 typedef LAMMPS_NS::VectorContainer<double, 3> Vectors;
 
-// A per-body property by the name Multisphere registers it under (principal moments
-// "inertia", principal axes "ex_space", "ey_space", "ez_space" in the world frame).
+// A per-body property by the name Multisphere registers it under (e.g. the principal moments,
+// "inertia"), which the class keeps protected.
 Vectors &body_property(LAMMPS_NS::Multisphere &bodies, const char *name) {
   Vectors *v = bodies.prop().getElementProperty<Vectors>(name);
   if (!v) throw BondError(std::string("ricecal_body_rolling: multisphere has no '") + name + "'");
@@ -36,13 +36,6 @@ LAMMPS_NS::FixMultisphere *find_multisphere(LAMMPS_NS::Modify *modify) {
       return static_cast<LAMMPS_NS::FixMultisphere *>(modify->fix[k]);
   }
   throw BondError("ricecal_body_rolling: the deck has no 'fix multisphere'");
-}
-
-double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-double distance(const double *a, const double *b) {
-  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  return std::sqrt(dot(d, d));
 }
 
 }  // namespace
@@ -75,7 +68,7 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
       const int j = neigh[jj] & NEIGHMASK;
       const int bj = ms_->belongs_to(j);
       if (bj < 0 || bj == bi) continue;
-      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const Vec3 xj(x[j]), d = Vec3(x[i]) - xj;
       const double rsq = dot(d, d), rsum = rad[i] + rad[j];
       if (rsq >= rsum * rsum) continue;
       if (j >= nlocal)  // a torque on a ghost would be lost (reverse comm is already done)
@@ -86,7 +79,7 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
       const double fn = 4.0 / 3.0 * e_star_ * std::sqrt(r_eff * overlap) * overlap;
       // the contact point: on the line of centres, in the middle of the overlap
       const double s = (rad[j] - 0.5 * overlap) / r;
-      const double c[3] = {x[j][0] + s * d[0], x[j][1] + s * d[1], x[j][2] + s * d[2]};
+      const Vec3 c = xj + s * d;
       const int ends[2] = {i, j}, tags[2] = {bi, bj};
       for (int e = 0; e < 2; ++e) {
         // a body inserted in this step is not in the body map until the next neighbour
@@ -98,7 +91,7 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
         }
         double xcm[3];
         bodies.xcm(xcm, ib);
-        const double torque = mu_r_ * fn * distance(c, xcm);
+        const double torque = mu_r_ * fn * norm(c - Vec3(xcm));
         torque_[ib] += torque;
         atom_[ib] = ends[e];
         totals_.torque_sum += torque;
@@ -116,11 +109,12 @@ void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
   const double dt = lmp->update->dt;
   for (size_t ib = 0; ib < torque_.size(); ++ib) {
     if (atom_[ib] < 0) continue;
-    double w[3];
-    bodies.omega(w, static_cast<int>(ib));
-    const double spin = std::sqrt(dot(w, w));
+    double spin_vec[3];
+    bodies.omega(spin_vec, static_cast<int>(ib));
+    const Vec3 w(spin_vec);
+    const double spin = norm(w);
     if (!(spin > 0.0)) continue;  // no spin, no direction: EDEM applies no torque
-    const double u[3] = {w[0] / spin, w[1] / spin, w[2] / spin};
+    const Vec3 u(w.x / spin, w.y / spin, w.z / spin);
     const double *moments = inertia(static_cast<int>(ib));
     double smallest = 0.0;  // the smallest principal moment (the seed's long axis)
     for (int k = 0; k < 3; ++k)
@@ -133,10 +127,7 @@ void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
       torque = cap_ * spin * smallest / dt;
       ++totals_.capped;
     }
-    const int a = atom_[ib];
-    t[a][0] -= torque * u[0];
-    t[a][1] -= torque * u[1];
-    t[a][2] -= torque * u[2];
+    add_to(t[atom_[ib]], -(torque * u));
   }
 }
 

@@ -77,7 +77,8 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
        doc="LIGGGHTS' rolling model, against the contacting spheres' relative spin; edem: "
            "seed-seed rolling is EDEM's standard model (torque rr_seed_seed F_n R_i against "
            "each seed's own spin, R_i the contact to centre-of-mass distance), applied by the "
-           "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md round W)"),
+           "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md "
+           "rounds W, X)"),
     _P("rolling_cap", 1.0, 0.01, 1.0,
        doc="edem only: largest share of each component of a seed's spin (in its principal "
            "frame) the rolling torque may remove in one step; 1: it may stop the spin but "
