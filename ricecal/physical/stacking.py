@@ -80,9 +80,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
            "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md "
            "rounds W, X)"),
     _P("rolling_cap", 1.0, 0.01, 1.0,
-       doc="edem only: largest share of each component of a seed's spin (in its principal "
-           "frame) the rolling torque may remove in one step; 1: it may stop the spin but "
-           "never reverse it (docs/stacking.md round X)"),
+       doc="edem only: share of the torque that would stop a seed's spin in one step which "
+           "a seed held by its rolling resistance gets; 1: a torque below the resistance "
+           "holds it still (docs/stacking.md rounds X, Y)"),
     _P("rolling_lever", "sphere", choices=("sphere", "body"),
        doc="sphere: rr_* are LIGGGHTS coefficients (lever = the spheres' effective radius); "
            "body: rr_* are EDEM coefficients (lever = contact to centre of mass), converted "
@@ -182,10 +182,17 @@ def floor_contact(v: Mapping[str, Value]) -> tuple[float, float, float]:
 
 def unused_parameters(params: Mapping[str, Value]) -> dict[str, str]:
     """Parameters the deck ignores for these values, with why (a spec that sets one errs)."""
-    if _values(params)["floor_material"] != "wall":
-        return {}
-    return {n: "floor_material is 'wall', the floor takes the seed-wall value"
-            for n in FLOOR_PARAMETERS}
+    v = _values(params)
+    ignored: dict[str, str] = {}
+    if v["floor_material"] == "wall":
+        ignored |= {n: "floor_material is 'wall', the floor takes the seed-wall value"
+                    for n in FLOOR_PARAMETERS}
+    model = v["rolling_model"]
+    if model != "edem":
+        ignored["rolling_cap"] = f"rolling_model is '{model}'; the cap is edem's"
+    if model != "epsd":
+        ignored["rolling_damping"] = f"rolling_model is '{model}'; the damping is epsd's"
+    return ignored
 
 
 def rolling_factors(seeds: Mapping[str, SeedModel], counts: Mapping[str, int],
