@@ -19,6 +19,16 @@ namespace ricecal {
 
 namespace {
 
+typedef LAMMPS_NS::VectorContainer<double, 3> Vectors;
+
+// A per-body property by the name Multisphere registers it under (e.g. the principal moments,
+// "inertia"), which the class keeps protected.
+Vectors &body_property(LAMMPS_NS::Multisphere &bodies, const char *name) {
+  Vectors *v = bodies.prop().getElementProperty<Vectors>(name);
+  if (!v) throw BondError(std::string("ricecal_body_rolling: multisphere has no '") + name + "'");
+  return *v;
+}
+
 LAMMPS_NS::FixMultisphere *find_multisphere(LAMMPS_NS::Modify *modify) {
   for (int k = 0; k < modify->nfix; ++k) {
     const char *style = modify->fix[k]->style;
@@ -36,16 +46,7 @@ void BodyRolling::apply(LAMMPS_NS::LAMMPS *lmp) {
   torque_.assign(nbody, 0.0);
   atom_.assign(nbody, -1);
   add_contacts(lmp);
-  add_other_torques(lmp);
-  apply_limited(lmp);
-}
-
-// A body inserted in this step is not in the body map until the next neighbour list build:
-// it gets its first rolling torque then.
-int BodyRolling::body_index(int tag) {
-  LAMMPS_NS::Multisphere &bodies = ms_->data();
-  const int ib = tag <= bodies.tag_max_body() ? bodies.map(tag) : -1;
-  return ib >= 0 && bodies.tag(ib) == tag ? ib : -1;
+  apply_capped(lmp);
 }
 
 // Sums mu_r F_n R_i over every contact of each body with another body.
@@ -81,8 +82,10 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
       const Vec3 c = xj + s * d;
       const int ends[2] = {i, j}, tags[2] = {bi, bj};
       for (int e = 0; e < 2; ++e) {
-        const int ib = body_index(tags[e]);
-        if (ib < 0) {
+        // a body inserted in this step is not in the body map until the next neighbour
+        // list build: it gets its first rolling torque then
+        const int ib = tags[e] <= bodies.tag_max_body() ? bodies.map(tags[e]) : -1;
+        if (ib < 0 || bodies.tag(ib) != tags[e]) {
           ++totals_.unmapped;
           continue;
         }
@@ -98,45 +101,33 @@ void BodyRolling::add_contacts(LAMMPS_NS::LAMMPS *lmp) {
   }
 }
 
-// T_other of every body with a contact: the torque about its centre of mass of the forces and
-// torques its atoms carry so far this step, summed as fix multisphere will sum them.
-void BodyRolling::add_other_torques(LAMMPS_NS::LAMMPS *lmp) {
-  LAMMPS_NS::Atom *atom = lmp->atom;
+// Applies each body's summed torque against its spin, capped as the header explains.
+void BodyRolling::apply_capped(LAMMPS_NS::LAMMPS *lmp) {
   LAMMPS_NS::Multisphere &bodies = ms_->data();
-  other_.assign(3 * torque_.size(), 0.0);
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int tag = ms_->belongs_to(i);
-    if (tag < 0) continue;
-    const int ib = body_index(tag);
-    if (ib < 0 || atom_[ib] < 0) continue;
-    double xcm[3];
-    bodies.xcm(xcm, ib);  // a non-periodic box (checked in add_contacts): x needs no unmap
-    const Vec3 arm = Vec3(atom->x[i]) - Vec3(xcm);
-    add_to(&other_[3 * ib], cross(arm, Vec3(atom->f[i])) + Vec3(atom->torque[i]));
-  }
-}
-
-// Gives each body with a contact its rolling torque: the stopping torque (times cap) within
-// the limit M, else M along it, as the header explains.
-void BodyRolling::apply_limited(LAMMPS_NS::LAMMPS *lmp) {
-  LAMMPS_NS::Multisphere &bodies = ms_->data();
+  Vectors &inertia = body_property(bodies, "inertia");
   double **t = lmp->atom->torque;
   const double dt = lmp->update->dt;
   for (size_t ib = 0; ib < torque_.size(); ++ib) {
     if (atom_[ib] < 0) continue;
-    double momentum[3];
-    bodies.angmom(momentum, static_cast<int>(ib));
-    const Vec3 stop = -((1.0 / dt) * Vec3(momentum) + Vec3(&other_[3 * ib]));
-    const Vec3 wanted = cap_ * stop;
-    const double size = norm(wanted), limit = torque_[ib];
-    if (!(size > 0.0)) continue;  // no spin and no torque: EDEM applies none
+    double spin_vec[3];
+    bodies.omega(spin_vec, static_cast<int>(ib));
+    const Vec3 w(spin_vec);
+    const double spin = norm(w);
+    if (!(spin > 0.0)) continue;  // no spin, no direction: EDEM applies no torque
+    const Vec3 u(w.x / spin, w.y / spin, w.z / spin);
+    const double *moments = inertia(static_cast<int>(ib));
+    double smallest = 0.0;  // the smallest principal moment (the seed's long axis)
+    for (int k = 0; k < 3; ++k)
+      if (moments[k] > 0.0 && (smallest == 0.0 || moments[k] < smallest)) smallest = moments[k];
+    double torque = torque_[ib];
     ++totals_.torqued;
-    if (size <= limit) {
-      ++totals_.held;
-      add_to(t[atom_[ib]], wanted);
-    } else {
-      add_to(t[atom_[ib]], (limit / size) * wanted);
+    // -T u changes the spin's component on principal axis k by -T dt u_k / I_k: at most
+    // cap times that component itself on every axis when T <= cap |w| I_min / dt
+    if (smallest > 0.0 && torque * dt > cap_ * spin * smallest) {
+      torque = cap_ * spin * smallest / dt;
+      ++totals_.capped;
     }
+    add_to(t[atom_[ib]], -(torque * u));
   }
 }
 

@@ -4,22 +4,17 @@
 // F_n: the elastic Hertz normal force of the sphere pair, 4/3 E* sqrt(R* d) d; R_i: the
 // distance from the contact point to body i's centre of mass.
 //
-// Applied as a Coulomb-like stick-slip limit on the body's angular momentum. M, the sum of
-// mu_r F_n R_i over the body's contacts, bounds the rolling torque; the torque that would stop
-// the body's spin in this step is  T_stop = -(L / dt + T_other)  (L: its angular momentum at
-// the half step, T_other: the torque of every other force on it this step). The body gets
-// cap T_stop when that is within M (stick: a torque below its rolling resistance holds it,
-// as EDEM's torque does on average by reversing every step), and M along T_stop otherwise
-// (slip: EDEM's braking torque, along the free angular momentum). In the principal frame the
-// step then scales the spin the body would have without rolling friction by a factor in
-// [0, 1): no component reverses and every step removes kinetic energy, so a slender seed's
-// fast long-axis spin cannot explode (round X: the raw torque against w^ blew up half the
-// beds) and, unlike a cap on w alone (session 13), a seed at rest is not made to creep.
+// A body's summed rolling torque T is capped at cap |w| I_min / dt (I_min: its smallest
+// principal moment, about a seed's long axis). In the body's principal frame the torque -T u
+// changes the spin's component on axis k by -T dt u_k / I_k, so under the cap no component
+// reverses (with cap <= 1) and every step removes kinetic energy. Without it the constant
+// torque reverses slow spins every step, and on a slender seed (I_min 12x below the other
+// moments) the long-axis component of a mostly transverse spin is multiplied by about
+// 1 - 12 T dt / (I |w|) each step: the spin explodes, and so did half of the beds. Above the
+// cap (|w| > T dt / I_min, about 1 rad/s in the stacking beds) the torque is EDEM's.
 //
 // Applied from the fix external callback; fix multisphere sums it into the bodies in the same
-// step (post_force comes before final_integrate). T_other is read from atom->f and
-// atom->torque, so the deck must define the fix external after every other post_force fix
-// (walls, added forces); gravity acts on a body's centre of mass and has no torque.
+// step (post_force comes before final_integrate).
 #ifndef RICECAL_BOND_BODY_ROLLING_H
 #define RICECAL_BOND_BODY_ROLLING_H
 
@@ -35,7 +30,7 @@ namespace ricecal {
 struct BodyRollingTotals {
   long long contacts = 0;   // body-body sphere contacts (summed over steps)
   long long torqued = 0;    // body-steps with a rolling torque
-  long long held = 0;       // of those, the ones held (stick: spin stopped within the limit)
+  long long capped = 0;     // of those, the ones held at the cap
   long long unmapped = 0;   // contact ends skipped: the body was not in the map yet
   double torque_sum = 0;    // sum of |torque| before the cap (N m, over contacts, both ends)
 };
@@ -43,7 +38,7 @@ struct BodyRollingTotals {
 class BodyRolling {
  public:
   // mu_r > 0 (EDEM rolling coefficient), e_star > 0 (effective modulus of the pair, Pa).
-  // cap: the share of the stopping torque a held body gets (0 < cap <= 1; 1 holds it still).
+  // cap: the share of each principal spin component one step may remove (0 < cap <= 1).
   BodyRolling(double mu_r, double e_star, double cap)
       : mu_r_(mu_r), e_star_(e_star), cap_(cap) {}
   // Adds the rolling torque of every current contact to atom->torque.
@@ -54,14 +49,11 @@ class BodyRolling {
 
  private:
   void add_contacts(LAMMPS_NS::LAMMPS *lmp);
-  void add_other_torques(LAMMPS_NS::LAMMPS *lmp);
-  void apply_limited(LAMMPS_NS::LAMMPS *lmp);
-  int body_index(int tag);  // local index of a body by tag, -1 if not (yet) in the map
+  void apply_capped(LAMMPS_NS::LAMMPS *lmp);
 
   double mu_r_, e_star_, cap_;
   LAMMPS_NS::FixMultisphere *ms_ = nullptr;
   std::vector<double> torque_;  // per local body: summed rolling torque magnitude this step
-  std::vector<double> other_;   // per local body: 3 components of T_other this step
   std::vector<int> atom_;       // per local body: one of its atoms (takes the body's torque)
   BodyRollingTotals totals_;
 };

@@ -182,8 +182,8 @@ void Driver::finish() {
   if (rolling_ && lmp_->comm->me == 0) {
     const BodyRollingTotals &t = rolling_->totals();
     std::printf("ricecal_body_rolling: %lld body contacts, mean torque %.6g N m, %lld of %lld "
-                "body torques held (spin stopped), %lld contact ends of bodies not yet mapped\n",
-                t.contacts, t.contacts ? t.torque_sum / (2.0 * t.contacts) : 0.0, t.held,
+                "body torques at the cap, %lld contact ends of bodies not yet mapped\n",
+                t.contacts, t.contacts ? t.torque_sum / (2.0 * t.contacts) : 0.0, t.capped,
                 t.torqued, t.unmapped);
   }
   if (breaks_out_.is_open()) breaks_out_.close();

@@ -80,9 +80,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
            "ricecal-bond driver, and the walls and floor keep epsd2 (docs/stacking.md "
            "rounds W, X)"),
     _P("rolling_cap", 1.0, 0.01, 1.0,
-       doc="edem only: share of the torque that would stop a seed's spin in one step which "
-           "a seed held by its rolling resistance gets; 1: a torque below the resistance "
-           "holds it still (docs/stacking.md rounds X, Y)"),
+       doc="edem only: largest share of each component of a seed's spin (in its principal "
+           "frame) the rolling torque may remove in one step; 1: it may stop the spin but "
+           "never reverse it (docs/stacking.md round X)"),
     _P("rolling_lever", "sphere", choices=("sphere", "body"),
        doc="sphere: rr_* are LIGGGHTS coefficients (lever = the spheres' effective radius); "
            "body: rr_* are EDEM coefficients (lever = contact to centre of mass), converted "

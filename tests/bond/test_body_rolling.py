@@ -9,9 +9,8 @@ I = 2 (2/5) m r^2. Those come from the applied force (the normal force balances 
 geometry and the textbook inertia: none from the driver's code. LIGGGHTS' own models brake
 the relative spin instead, so they leave two bodies spinning together untouched.
 
-The resistance M = mu_r F R is a limit, as Coulomb friction is: a couple C about z on a body
-at rest is held when C < M, and turns it at (C - M) / I_z beyond, with the textbook
-I_z = 2 (2/5 m r^2 + m r^2) of two touching spheres.
+A couple C about z on a body at rest, above the resistance mu_r F_n R, turns it at
+(C - mu_r F_n R) / I_z: once the body slips the resistance is that constant torque.
 """
 
 from __future__ import annotations
@@ -96,7 +95,7 @@ def test_liggghts_rolling_leaves_co_rotating_bodies_spinning(tmp_path):
 
 def test_a_body_at_rest_gets_no_torque_and_a_spin_stops_without_reversing(tmp_path):
     """B does not spin: EDEM gives it no torque (its spin has no direction) while A brakes
-    to rest at the EDEM rate and stays there (the limit never reverses a spin)."""
+    to rest at the EDEM rate and stays there (the cap keeps the torque from reversing it)."""
     rows = _run(tmp_path, "one", w0a=0.05, w0b=0.0, steps=10000)  # 5 s; A stops at 3.2 s
     expected = 0.01 * F * _lever(rows) / INERTIA
     assert abs(-_slope(rows, 1, t_max=2.0) - expected) < 0.005 * expected
@@ -109,7 +108,7 @@ def test_a_body_at_rest_gets_no_torque_and_a_spin_stops_without_reversing(tmp_pa
 
 def test_a_mostly_transverse_spin_stops_without_its_long_axis_part_growing(tmp_path):
     """A spins mostly about y (moment 3.5x its long-axis moment) with a small part about x.
-    The rolling torque scales the whole spin down each step, so no part grows:
+    The torque along -w^ brakes both parts; capped per principal axis, no part grows:
     |w_x| never exceeds its start, and |w| falls steadily to rest."""
     w_x, w_y = 1e-4, 1e-3  # slow: A turns by 1e-4 rad before it stops, the contact holds
     rows = _run(tmp_path, "tilted", w0a=w_x, w0ay=w_y, w0b=0.0, steps=1200,
@@ -120,35 +119,24 @@ def test_a_mostly_transverse_spin_stops_without_its_long_axis_part_growing(tmp_p
     braking = spin > 0.01 * w_y
     assert braking[:5].all() and not braking[-5:].any()
     assert np.all(np.diff(spin[braking]) < 0)  # the stop takes about 0.23 s
-    # at rest the small torque of its tilted contact, far below the limit, holds A still
-    assert spin[~braking][2:].max() < 1e-9 * w_y
-
-
-def _couple_rows(tmp_path: Path, name: str, couple: float, mu_r: float | None) -> np.ndarray:
-    return _run(tmp_path, name, w0a=0.0, w0b=0.0, steps=200, mu_r=mu_r, couple=couple,
-                extra={"every": 10})
-
-
-def test_a_couple_below_the_rolling_resistance_is_held(tmp_path):
-    """A couple of half the limit mu_r F R leaves A at rest; without EDEM rolling the same
-    couple turns it at C / I_z (the textbook moment: the deck's premise; within 2 %, since
-    the template's Monte Carlo principal axes tilt the dumbbell by ~1e-4 rad off the line of
-    the pressing force, a stray torque of ~0.3 N m)."""
-    free = _couple_rows(tmp_path, "free", 26.0, mu_r=None)
-    assert _slope(free, 7, t_max=0.1) == pytest.approx(26.0 / INERTIA_Z, rel=0.02)
-    held = _couple_rows(tmp_path, "held", 26.0, mu_r=0.01)
-    assert 0.01 * F * _lever(held) > 1.9 * 26.0
-    assert np.max(np.abs(held[:, 6:8])) < 1e-6 * 26.0 / INERTIA_Z * 0.1
+    # at rest A only creeps under the small torque of its tilted contact, which the capped
+    # torque can resist only down to a spin of about that torque x dt / I_min (~1e-7 rad/s)
+    assert spin[~braking][2:].max() < 1e-4 * w_y
 
 
 def test_a_couple_above_the_rolling_resistance_turns_the_body_at_the_excess(tmp_path):
-    """A couple of twice the limit turns A at (C - mu_r F_n R) / I_z: once the body slips, the
-    resistance is the torque mu_r F_n R. Measured against the same couple without EDEM
-    rolling (which carries the deck's stray torque too), with F_n the Hertz force of each
-    printed overlap: the bodies start up to 0.3 mm off the balance of F, and their contact
-    oscillates with a 0.65 s period."""
-    free = _couple_rows(tmp_path, "free", 104.0, mu_r=None)
-    rows = _couple_rows(tmp_path, "slip", 104.0, mu_r=0.01)
+    """A couple of twice the resistance turns A at (C - mu_r F_n R) / I_z. Measured against
+    the same couple without EDEM rolling, which turns A at C / I_z (the textbook moment,
+    within 2 %: the template's Monte Carlo principal axes tilt the dumbbell by ~1e-4 rad off
+    the line of the pressing force, a stray torque of ~0.3 N m that both runs carry), with
+    F_n the Hertz force of each printed overlap: the bodies start up to 0.3 mm off the
+    balance of F, and their contact oscillates with a 0.65 s period."""
+    def rows_for(name: str, mu_r: float | None) -> np.ndarray:
+        return _run(tmp_path, name, w0a=0.0, w0b=0.0, steps=200, mu_r=mu_r, couple=104.0,
+                    extra={"every": 10})
+
+    free, rows = rows_for("free", None), rows_for("slip", 0.01)
+    assert _slope(free, 7, t_max=0.1) == pytest.approx(104.0 / INERTIA_Z, rel=0.02)
     overlap = 2 * R_SPHERE - (rows[:, 5] - rows[:, 4])
     hertz = 4 / 3 * E_STAR * np.sqrt(R_SPHERE / 2 * overlap) * overlap
     limit = 0.01 * hertz * (2 * R_SPHERE - overlap / 2)

@@ -1,3 +1,5 @@
+# Measured with the study build of commit 7f3a1e8 (stick-slip rolling limit, since removed);
+# run at a later commit, this spec runs the shipped per-axis cap instead.
 # EDEM rolling as a stick-slip limit (session 14) at the default chain's calibrated point of
 # session 13 (mu_ss 0.70, rr_ss 0.07, Table 1 walls): 10 piles, to set against that chain's
 # 10 verification piles with the per-axis cap (39.20 deg, SD 7.0).
