@@ -363,20 +363,19 @@ def test_a_spec_may_not_set_a_rolling_option_its_model_ignores(tmp_path) -> None
     from ricecal.spec import load_spec
 
     spec = tmp_path / "r.yaml"
-    cases = [("epsd2", "fixed", "rolling_cap: 0.5", "rolling_cap"),
-             ("edem", "fixed", "rolling_damping: 0.5", "rolling_damping")]
-    for model, group, setting, name in cases:
+
+    def plan(model: str, setting: str):
         spec.write_text(f"name: r\ntest: stacking\nfixed: {{rolling_model: {model}, {setting}}}\n"
                         "factors:\n  mu_seed_seed: {low: 0.3, high: 0.5}\n"
                         "design: {type: full}\n")
-        with pytest.raises(RicecalError, match=rf"^{group}\.{name}: has no effect: "
+        return plan_runs(load_spec(spec), StackingTest())
+
+    for model, name in (("epsd2", "rolling_cap"), ("edem", "rolling_damping")):
+        with pytest.raises(RicecalError, match=rf"^fixed\.{name}: has no effect: "
                                                rf"rolling_model is '{model}'"):
-            plan_runs(load_spec(spec), StackingTest())
-    for model, setting in (("edem", "rolling_cap: 0.5"), ("epsd", "rolling_damping: 0.5")):
-        spec.write_text(f"name: r\ntest: stacking\nfixed: {{rolling_model: {model}, {setting}}}\n"
-                        "factors:\n  mu_seed_seed: {low: 0.3, high: 0.5}\n"
-                        "design: {type: full}\n")
-        assert len(plan_runs(load_spec(spec), StackingTest())) == 2
+            plan(model, f"{name}: 0.5")
+    assert len(plan("edem", "rolling_cap: 0.5")) == 2
+    assert len(plan("epsd", "rolling_damping: 0.5")) == 2
 
 
 def test_edem_rolling_moves_seed_seed_rolling_to_the_bond_driver(tmp_path) -> None:
