@@ -49,9 +49,8 @@ def _run(tmp_path: Path, name: str, *, w0a: float, w0b: float, steps: int,
     for f in ("edem_rolling.in", "dumbbell.txt"):
         shutil.copy(DECKS / f, folder / f)
     variables: dict = {"w0a": w0a, "w0ay": w0ay, "w0b": w0b, "F": F, "couple": couple,
-                       "xb_lo": X_B - 3e-4,
-                       "xb_hi": X_B + 3e-4, "rr_liggghts": rr_liggghts, "steps": steps,
-                       "dt": 5e-4, "every": 200}
+                       "xb_lo": X_B - 3e-4, "xb_hi": X_B + 3e-4, "rr_liggghts": rr_liggghts,
+                       "steps": steps, "dt": 5e-4, "every": 200}
     if mu_r is not None:
         variables |= {"ricecal_body_rolling": mu_r, "ricecal_body_rolling_estar": E_STAR}
     variables |= extra or {}
@@ -161,8 +160,7 @@ def test_bad_rolling_variables_end_the_run_with_one_line(tmp_path, driver, varia
     cmd = [str(driver), "-in", "edem_rolling.in", "-log", "log.liggghts", "-echo", "none",
            "-screen", "screen.txt"]
     base = {"w0a": 0.05, "w0ay": 0.0, "w0b": 0.0, "F": F, "couple": 0.0, "xb_lo": X_B - 3e-4,
-            "xb_hi": X_B + 3e-4,
-            "rr_liggghts": 0.0, "steps": 10, "dt": 5e-4, "every": 5}
+            "xb_hi": X_B + 3e-4, "rr_liggghts": 0.0, "steps": 10, "dt": 5e-4, "every": 5}
     for name, value in (base | variables).items():
         cmd += ["-var", name, str(value)]
     proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=60)
