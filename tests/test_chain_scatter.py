@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -37,6 +38,19 @@ def test_verification_interval_and_runs_needed():
     assert scatter.ci95_verification[0] == pytest.approx(40 - 2.228139 * 2, abs=1e-5)
     # (2.228139 * 4 / (0.02 * 41.41))^2 = 115.8 -> 116 runs
     assert scatter.runs_for_tolerance == 116
+
+
+def test_pass_probability_of_an_exact_calibration_matches_sampled_verifications():
+    # 10 runs of SD 7 about the target: z = 0.02 * 41.41 * sqrt(10) / 7 = 0.37414,
+    # 2 Phi(z) - 1 = 0.2917 (normal tables); and the share of sampled 10-run means that land
+    # inside +-2 % agrees with it
+    scatter = verification_scatter(7.0, 9, 1, [41.41] * 10, 41.41, 0.02)
+    assert scatter.pass_probability == pytest.approx(0.2917, abs=5e-4)
+    means = np.random.default_rng(5).normal(41.41, 7.0, size=(200_000, 10)).mean(axis=1)
+    sampled = float(np.mean(np.abs(means - 41.41) <= 0.02 * 41.41))
+    assert scatter.pass_probability == pytest.approx(sampled, abs=0.004)
+    assert math.isnan(verification_scatter(float("nan"), 0, 0, [40.0], 41.41, 0.02)
+                      .pass_probability)
 
 
 def test_censored_runs_stay_out():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -42,8 +43,20 @@ def _scatter_lines(record: dict, response: str) -> list[str]:
         f"mean has standard error {scatter['se_verification']:.3g}, 95 % interval "
         f"{low:.4g}–{high:.4g}. A 95 % interval within ±{100 * tol:.0f} % of the target needs "
         f"about {scatter['runs_for_tolerance']} verification runs.",
+        *_chance_line(scatter, tol),
         "",
     ]
+
+
+def _chance_line(scatter: dict, tol: float) -> list[str]:
+    """How likely a verification of this size passes when the calibration is exact."""
+    chance = scatter.get("pass_probability")
+    if chance is None or not math.isfinite(chance):
+        return []
+    return [f"Even at an exact calibration (true mean = target), a verification mean with this "
+            f"standard error lands within ±{100 * tol:.0f} % with probability about "
+            f"{100 * chance:.0f} %: at this scatter a pass or a miss of the tolerance says "
+            f"little about the calibration; the 95 % interval above does."]
 
 
 def _pooled_lines(record: dict, response: str) -> list[str]:

@@ -3,7 +3,9 @@
 Replicated runs (CCD centre points, refinement probes, verification runs) differ only in
 their random seeds, so their spread is the simulator's own noise. Pooling the within-group
 variances of all groups gives one standard deviation per run; from it follow the standard
-error of the verification mean and the number of verification runs a tolerance would need.
+error of the verification mean, the number of verification runs a tolerance would need, and
+the chance that a verification of this many runs lands inside the tolerance even when the
+calibration is exact (the mean of n runs is then normal about the target with SD sd / sqrt(n)).
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ class Scatter:
     se_verification: float  # standard error of the verification mean
     ci95_verification: tuple[float, float]  # 95 % interval of the verification mean
     runs_for_tolerance: int | None  # verification runs for a 95 % half-width <= tolerance
+    pass_probability: float  # P(|mean of the runs - target| <= tolerance) at an exact calibration
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -87,13 +90,16 @@ def pooled_sd_of(groups: Iterable[tuple[dict, pd.Series]]) -> tuple[float, int, 
 
 def verification_scatter(sd: float, dof: int, groups: int, verification: Sequence[float],
                          target: float, tolerance: float) -> Scatter:
-    """Standard error and 95 % interval of the verification mean, runs a tolerance needs."""
+    """Standard error and 95 % interval of the verification mean, runs a tolerance needs, and
+    the chance that this many runs pass the tolerance at an exact calibration."""
     n = len(verification)
     mean = sum(verification) / n
     if not dof or not math.isfinite(sd):
-        return Scatter(sd, dof, groups, float("nan"), (float("nan"), float("nan")), None)
+        return Scatter(sd, dof, groups, float("nan"), (float("nan"), float("nan")), None,
+                       float("nan"))
     t = float(stats.t.ppf(0.975, dof))
     se = sd / math.sqrt(n)
     half = tolerance * abs(target)
     needed = max(1, math.ceil((t * sd / half) ** 2)) if half > 0 else None
-    return Scatter(sd, dof, groups, se, (mean - t * se, mean + t * se), needed)
+    chance = float(2 * stats.norm.cdf(half / se) - 1) if se > 0 else 1.0
+    return Scatter(sd, dof, groups, se, (mean - t * se, mean + t * se), needed, chance)
