@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from ricecal.chain.report import _scatter_lines
 from ricecal.chain.scatter import pooled_sd, verification_scatter
 
 
@@ -51,6 +52,17 @@ def test_pass_probability_of_an_exact_calibration_matches_sampled_verifications(
     assert scatter.pass_probability == pytest.approx(sampled, abs=0.004)
     assert math.isnan(verification_scatter(float("nan"), 0, 0, [40.0], 41.41, 0.02)
                       .pass_probability)
+
+
+def test_report_calls_a_verification_uninformative_only_when_it_is_a_coin_flip_or_worse():
+    def lines(sd):
+        scatter = verification_scatter(sd, 9, 1, [41.41] * 10, 41.41, 0.02).to_dict()
+        return " ".join(_scatter_lines({"scatter": scatter, "verification": {"tolerance": 0.02}},
+                                       "angle_deg"))
+
+    assert "probability about 29 %: at this scatter" in lines(7.0)
+    # SD 1: z = 0.8282 * sqrt(10) = 2.619, 2 Phi(z) - 1 = 0.991
+    assert "probability about 99 %." in lines(1.0) and "says little" not in lines(1.0)
 
 
 def test_censored_runs_stay_out():

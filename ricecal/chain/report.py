@@ -53,10 +53,13 @@ def _chance_line(scatter: dict, tol: float) -> list[str]:
     chance = scatter.get("pass_probability")
     if chance is None or not math.isfinite(chance):
         return []
-    return [f"Even at an exact calibration (true mean = target), a verification mean with this "
+    line = (f"Even at an exact calibration (true mean = target), a verification mean with this "
             f"standard error lands within ±{100 * tol:.0f} % with probability about "
-            f"{100 * chance:.0f} %: at this scatter a pass or a miss of the tolerance says "
-            f"little about the calibration; the 95 % interval above does."]
+            f"{100 * chance:.0f} %")
+    if chance < 0.5:  # a coin flip or worse: the pass/miss itself carries little information
+        line += (": at this scatter a pass or a miss of the tolerance says little about the "
+                 "calibration; the 95 % interval above does")
+    return [line + "."]
 
 
 def _pooled_lines(record: dict, response: str) -> list[str]:
