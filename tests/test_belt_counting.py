@@ -68,6 +68,19 @@ def test_wilson_interval_matches_its_formula_and_covers_zero_counts():
     assert (lo, hi) == pytest.approx((ci.low, ci.high), rel=1e-9)
 
 
+@pytest.mark.parametrize("trials", [3, 12, 100, 3000])
+def test_wilson_interval_holds_the_share_at_none_and_all(trials: int):
+    """No successes: the interval starts at 0; all: it ends at 1 (exactly, so that a plot's
+    error bars, share minus bound, are never negative: 0/12 holes gave a bound of 2.8e-17)."""
+    from scipy.stats import binomtest
+
+    for k in (0, trials):
+        lo, hi = wilson(k, trials)
+        ci = binomtest(k, trials).proportion_ci(0.95, method="wilson")
+        assert lo <= k / trials <= hi
+        assert (lo, hi) == pytest.approx((ci.low, ci.high), abs=1e-12)
+
+
 def ledger(rates: dict[float, list[tuple[int, int]]]) -> pd.DataFrame:
     rows = []
     for speed, runs in rates.items():

@@ -38,26 +38,21 @@ def test_a_rate_dependent_bond_is_found_and_halves_the_held_out_error(tmp_path: 
         assert (tmp_path / "diagnosis" / f"{plot}.png").is_file()
 
 
-@pytest.mark.slow  # ~3 min; and it fails today (below), so it cannot guard CI
 def test_a_seed_to_seed_strength_scatter_is_found_by_its_spread(tmp_path: Path, cli) -> None:
-    """A spread-type cause: the joint strengths scatter from seed to seed (Weibull, CV 0.35);
-    the means hardly move, the measured spread is several times the simulated one. Ten
-    specimens per speed, as the paper repeats each test; six simulated runs per cell, since a
-    spread is fitted from the runs' own scatter (three leave the emulated SD uncertain by
-    ~25 % and the fitted CV too high).
-
-    Measured (session 17): the cause ranks first (score 0 against 3.3), the spread test gives
-    p ~ 1e-186 and the held-out ratio is 0.067, but the bootstrap interval of the ratio
-    reaches 1.05 (0.0-1.43 with three runs per cell), so the tool does not claim the cause:
-    the held-out runs' means scatter by ~0.014 N at CV 0.35, as much as the spread they
-    explain. Open in issue 21."""
-    plant(cli, tmp_path, "shear", BASE | {"bond_strength_cv": 0.35}, SPEEDS, 10,
+    """A spread-type cause: the joint strengths scatter from seed to seed (Weibull, CV 0.35,
+    as measured seed crush forces do); the means hardly move, the measured spread is several
+    times the simulated one. Fifteen specimens per speed: a spread is measured from the
+    specimens' own scatter, and at ten the gain's interval stays below 1 in about 4 plantings
+    of 5 (studies/diagnose/journal.md); six simulated runs per cell, since the emulated SD
+    comes from the runs' scatter too."""
+    plant(cli, tmp_path, "shear", BASE | {"bond_strength_cv": 0.35}, SPEEDS, 15,
           "peak_force_N", 0.02, seed=102)
     record = diagnose(cli, tmp_path, SPEC | {"replicates": 6})
     spread = [t for t in record["residual_tests"] if t["kind"] == "spread" and not t["column"]]
     assert spread and spread[0]["p"] < 0.05 and spread[0]["effect"] > 1.5
     assert record["cause"] == "bond_strength_scatter"
-    assert record["gain"]["ratio"] <= 0.5
+    assert 0.2 <= record["extension"]["params"]["bond_strength_cv"] <= 0.5  # planted 0.35
+    assert record["gain"]["ratio"] <= 0.5 and record["gain"]["ci95"][1] < 1
     assert "distance between the predicted and the measured distribution" in \
         (tmp_path / "diagnosis" / "report.md").read_text()
 

@@ -100,3 +100,19 @@ def test_the_fit_recovers_a_known_level_and_never_extrapolates() -> None:
     assert fit_theta(emulator, at, [0, 1, 2], 1e-4, 0.0) == pytest.approx(0.3, abs=2e-3)
     beyond = [Condition({"speed": x}, 8, 3.0, 0.01) for x in (1.0, 2.0, 3.0)]
     assert fit_theta(emulator, beyond, [0, 1, 2], 1e-4, 0.0) == pytest.approx(0.5)
+
+
+def test_held_out_runs_make_the_prediction_four_times_as_precise_as_the_measured_mean():
+    """Monte Carlo: with the run count chosen, the variance of a held-out mean of r runs of
+    SD sigma is at most a quarter of the measured mean's (n specimens of SD s)."""
+    from ricecal.diagnose.run import MAX_HOLDOUT_RUNS, holdout_runs
+
+    rng = np.random.default_rng(7)
+    wide = [Condition({"v": 1.0}, 10, 0.1, 0.03), Condition({"v": 2.0}, 10, 0.1, 0.025)]
+    r = holdout_runs(wide, [0.03, 0.03], replicates=6)
+    means = rng.normal(0.0, 0.03, size=(20000, r)).mean(axis=1)
+    assert means.var() <= 1.05 * 0.025**2 / 10 / 4  # the tighter condition decides
+    assert r <= math.ceil(4 * 10 * (0.03 / 0.025) ** 2)
+    narrow = [Condition({"v": 1.0}, 5, 0.1, 0.02)]  # the cause moves means, not the spread
+    assert holdout_runs(narrow, [0.002], replicates=4) == 8  # twice the replicates
+    assert holdout_runs(wide, [1.0, 1.0], replicates=6) == MAX_HOLDOUT_RUNS

@@ -44,6 +44,7 @@ from ricecal.physical import make_named_test
 from ricecal.physical.base import Value
 
 BOOTSTRAP = 400
+MAX_HOLDOUT_RUNS = 64
 CONFOUND_CORRELATION = 0.95
 
 
@@ -162,6 +163,22 @@ def _bootstrap_ratio(rng: np.random.Generator, conditions: list[Condition], meas
     a = cv_error([squared_error(measure, c, resampled(*p)) for c, p in zip(boot, after,
                                                                             strict=True)])
     return a / b if b > 0 else math.nan
+
+
+def holdout_runs(conditions: list[Condition], predicted_sds: list[float],
+                 replicates: int) -> int:
+    """Runs per held-out condition: at least twice the replicates, and enough that the
+    held-out prediction's mean is known four times as precisely (in variance) as the
+    measured mean it is compared with, ``sigma^2 / r <= s^2 / (4 n)`` at every condition
+    (``sigma`` the fitted cause's simulated SD there, ``s`` the measured one); at most
+    ``MAX_HOLDOUT_RUNS``. A cause that widens the simulated spread to the measured one needs
+    about ``4 n`` runs; one that moves the means, few."""
+    need = 2 * replicates
+    for cond, sigma in zip(conditions, predicted_sds, strict=True):
+        s = cond.sd if math.isfinite(cond.sd) and cond.sd > 0 else sigma
+        if s > 0:
+            need = max(need, math.ceil(4 * cond.n * sigma * sigma / (s * s)))
+    return min(need, MAX_HOLDOUT_RUNS)
 
 
 def _telling_condition(a: Candidate, b: Candidate, outcome: Outcome, parameters) -> str:
@@ -337,9 +354,10 @@ def _extend(outcome: Outcome, sim: Simulator, keys: list[tuple[float, ...]], rep
         fold_cells.append(cell)
     known = {**lead.cells}
     missing = [c for c in fold_cells if c not in known]
-    if missing:  # twice the replicates: the held-out prediction's mean is the one measured
-        notify(f"held-out runs: {len(missing)} conditions x {2 * replicates} runs")
-        known.update(sim.run(f"holdout_{cause.name}", missing, 2 * replicates))
+    if missing:
+        count = holdout_runs(outcome.conditions, [emulator.sd(t) for t in thetas], replicates)
+        notify(f"held-out runs: {len(missing)} conditions x {count} runs")
+        known.update(sim.run(f"holdout_{cause.name}", missing, count))
     folds = [known[c] for c in fold_cells]
     theta0 = emulator.base
     before_pairs = [(r, Prediction.of(r.mean, emulator.sd(theta0), len(r.values),

@@ -153,7 +153,9 @@ def wilson(successes: float, trials: float, z: float = Z95) -> tuple[float, floa
     centre = (p + z * z / (2 * trials)) / (1 + z * z / trials)
     half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / (
         1 + z * z / trials)
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # exact at the ends (no successes: 0; all: 1), where rounding would put p outside
+    return (0.0 if successes <= 0 else max(0.0, min(p, centre - half)),
+            1.0 if successes >= trials else min(1.0, max(p, centre + half)))
 
 
 def per_speed(ledger: pd.DataFrame, speeds: list[float]) -> list[dict]:
