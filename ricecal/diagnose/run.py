@@ -171,8 +171,8 @@ def holdout_runs(conditions: list[Condition], predicted_sds: list[float],
     held-out prediction's mean is known four times as precisely (in variance) as the
     measured mean it is compared with, ``sigma^2 / r <= s^2 / (4 n)`` at every condition
     (``sigma`` the fitted cause's simulated SD there, ``s`` the measured one); at most
-    ``MAX_HOLDOUT_RUNS``. A cause that widens the simulated spread to the measured one needs
-    about ``4 n`` runs; one that moves the means, few."""
+    ``MAX_HOLDOUT_RUNS``. A cause whose runs scatter as much as the specimens needs about
+    ``4 n`` runs."""
     need = 2 * replicates
     for cond, sigma in zip(conditions, predicted_sds, strict=True):
         s = cond.sd if math.isfinite(cond.sd) and cond.sd > 0 else sigma
