@@ -138,7 +138,7 @@ def build_emulator(cause: Cause, values: list[Value], keys: list[tuple[float, ..
                     cause.discrete, float(positions[0]))
 
 
-def _bootstrap_ratio(rng: np.random.Generator, conditions: list[Condition], measure: str,
+def bootstrap_ratio(rng: np.random.Generator, conditions: list[Condition], measure: str,
                      before: list[tuple[CellResult, Prediction]],
                      after: list[tuple[CellResult, Prediction]]) -> float:
     """One bootstrap replicate of after / before: the specimens and the runs' replicates
@@ -372,7 +372,7 @@ def _extend(outcome: Outcome, sim: Simulator, keys: list[tuple[float, ...]], rep
                     for c, (_, p) in zip(outcome.conditions, after_pairs, strict=True)]
     before, after = cv_error(errors_before), cv_error(errors_after)
     rng = np.random.default_rng(20261220)
-    ratios = np.array([_bootstrap_ratio(rng, outcome.conditions, outcome.measure,
+    ratios = np.array([bootstrap_ratio(rng, outcome.conditions, outcome.measure,
                                         before_pairs, after_pairs) for _ in range(BOOTSTRAP)])
     ratios = ratios[np.isfinite(ratios)]
     low, high = (np.percentile(ratios, [2.5, 97.5]).tolist() if len(ratios)

@@ -1,5 +1,6 @@
-"""How often the gain's bootstrap interval lies below 1 (a claim), in numpy alone: the
-diagnosis's distribution error measure and its bootstrap (``ricecal.diagnose.fit``), normal
+"""How often the gain's bootstrap interval lies below 1 (a claim), without the engine: the
+diagnosis's distribution error measure and its bootstrap (``ricecal.diagnose.fit``,
+``ricecal.diagnose.run.bootstrap_ratio``) against a normal bootstrap of the specimens; normal
 specimens and runs at the strength-scatter case's SDs (journal.md). Three cases: the right
 cause (the extension's spread is the measured one), no gain (the extension is the baseline)
 and null data with a wide extension.
@@ -16,6 +17,8 @@ import numpy as np
 
 from ricecal.diagnose.fit import Prediction, cv_error, squared_error
 from ricecal.diagnose.measured import Condition
+from ricecal.diagnose.run import bootstrap_ratio
+from ricecal.diagnose.simulate import CellResult
 
 TAU, MEAN, BASE_SD = 0.0058, 0.114, 0.0004  # noise, mean peak force, baseline SD (N)
 BASE_RUNS, HOLDOUT_RUNS, SD_DOF, BOOT, TRIALS = 6, 64, 20, 300, 200
@@ -41,16 +44,21 @@ def one(rng, conditions: int, n: int, true_sd: float, after_sd: float,
         return cv_error(out)
 
     b0, a0 = error(conds, before), error(conds, after)
-    ratios = []
-    for _ in range(BOOT):
-        boot = []
-        for c in conds:
-            d = (rng.choice(np.array(c.samples), n) if kind == "specimens"
-                 else rng.normal(c.mean, c.sd, n))
-            boot.append(Condition(c.values, n, d.mean(), d.std(ddof=1), tuple(d)))
-        a, b = error(boot, after, True), error(boot, before, True)
-        if b > 0:
-            ratios.append(a / b)
+    if kind == "specimens":  # the diagnosis's own bootstrap
+        cells = [(CellResult(v, []), p) for v, p in before], [(CellResult(v, []), p)
+                                                             for v, p in after]
+        ratios = [bootstrap_ratio(rng, conds, "distribution", *cells) for _ in range(BOOT)]
+        ratios = [r for r in ratios if math.isfinite(r)]
+    else:  # the alternative: specimens drawn from the fitted normal
+        ratios = []
+        for _ in range(BOOT):
+            boot = []
+            for c in conds:
+                d = rng.normal(c.mean, c.sd, n)
+                boot.append(Condition(c.values, n, d.mean(), d.std(ddof=1), tuple(d)))
+            a, b = error(boot, after, True), error(boot, before, True)
+            if b > 0:
+                ratios.append(a / b)
     return (a0 / b0 if b0 > 0 else math.nan), float(np.percentile(ratios, 97.5))
 
 
